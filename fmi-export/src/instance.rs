@@ -1,0 +1,415 @@
+//! One FMU instance: the call-sequence checks, argument validation and bookkeeping of every FMI
+//! function, in safe Rust. `api` turns C arguments into the slices these methods take.
+
+use std::path::PathBuf;
+
+use serde::{Deserialize, Serialize};
+use signals::{Causality, Values, VarType, Variability, Variable};
+
+use crate::clock::Clock;
+use crate::ffi::Status;
+use crate::fmu_state;
+use crate::logger::Logger;
+use crate::model::Model;
+use crate::state_machine::{Call, ModelState};
+
+/// Everything an FMU state captures: the call-sequence state, every variable, the model, time.
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(bound = "M: Model")]
+pub struct SimulationState<M> {
+    pub state: ModelState,
+    pub values: Values,
+    pub model: M,
+    pub clock: Clock,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub terminated: bool,
+}
+
+impl<M: Model> SimulationState<M> {
+    fn fresh() -> Self {
+        let values = M::interface().start_values();
+        let model = M::instantiate(&values);
+        SimulationState {
+            state: ModelState::Instantiated,
+            values,
+            model,
+            clock: Clock::new(0.0),
+            start_time: 0.0,
+            stop_time: None,
+            terminated: false,
+        }
+    }
+}
+
+/// Tag of a live instance, checked on every call to catch stale or foreign pointers early.
+const LIVE: u64 = 0x4355_435f_464d_5532; // "CUC_FMU2"
+
+pub struct Instance<M: Model> {
+    tag: u64,
+    pub log: Logger,
+    pub resources: Option<PathBuf>,
+    pub sim: SimulationState<M>,
+    /// FMU states handed to the master, owned by this instance until freed.
+    saved: Vec<*mut SimulationState<M>>,
+}
+
+// SAFETY: the raw pointers in `saved` are boxes this instance owns exclusively.
+unsafe impl<M: Model> Send for Instance<M> {}
+
+pub type CallResult = Result<Status, Status>;
+
+impl<M: Model> Instance<M> {
+    pub fn new(log: Logger, resources: Option<PathBuf>) -> Self {
+        Instance { tag: LIVE, log, resources, sim: SimulationState::fresh(), saved: Vec::new() }
+    }
+
+    pub fn is_live(&self) -> bool {
+        self.tag == LIVE
+    }
+
+    pub fn mark_freed(&mut self) {
+        self.tag = 0;
+    }
+
+    pub fn state(&self) -> ModelState {
+        self.sim.state
+    }
+
+    /// Refuses `function` with fmi2Error when the call sequence does not allow it now.
+    pub fn check(&self, call: Call, function: &str) -> Result<(), Status> {
+        if self.log.wants(Status::Ok, "logCalls") {
+            self.log.info("logCalls", &format!("{function} in state {}", self.sim.state.name()));
+        }
+        if self.sim.state == ModelState::Fatal {
+            self.log.error(Status::Error, &format!("{function}: the instance had a fatal error; only fmi2FreeInstance is allowed"));
+            return Err(Status::Error);
+        }
+        if !call.is_allowed_in(self.sim.state) {
+            self.log.error(
+                Status::Error,
+                &format!("{function} is not allowed in state {} (FMI 2.0 co-simulation call sequence)", self.sim.state.name()),
+            );
+            return Err(Status::Error);
+        }
+        Ok(())
+    }
+
+    /// Logs and returns an error that leaves the instance as it was.
+    pub fn refuse(&self, function: &str, message: &str) -> Status {
+        self.log.error(Status::Error, &format!("{function}: {message}"));
+        Status::Error
+    }
+
+    /// Puts the instance into the Fatal state after a panic or broken invariant.
+    pub fn fatal(&mut self, function: &str, message: &str) -> Status {
+        self.sim.state = ModelState::Fatal;
+        self.log.error(Status::Fatal, &format!("{function}: internal error, the instance cannot continue: {message}"));
+        Status::Fatal
+    }
+
+    // ---- common functions ----------------------------------------------------------------------
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> CallResult {
+        self.check(Call::SetDebugLogging, "fmi2SetDebugLogging")?;
+        self.log.set_debug_logging(on, categories).map_err(|m| self.refuse("fmi2SetDebugLogging", &m))?;
+        Ok(Status::Ok)
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> CallResult {
+        const F: &str = "fmi2SetupExperiment";
+        self.check(Call::SetupExperiment, F)?;
+        if !start.is_finite() {
+            return Err(self.refuse(F, &format!("startTime {start} is not finite")));
+        }
+        if let Some(stop) = stop {
+            if !stop.is_finite() || stop < start {
+                return Err(self.refuse(F, &format!("stopTime {stop} is not a finite time after startTime {start}")));
+            }
+        }
+        self.sim.start_time = start;
+        self.sim.stop_time = stop;
+        self.sim.clock = Clock::new(start);
+        Ok(Status::Ok)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
+        self.check(Call::EnterInitializationMode, "fmi2EnterInitializationMode")?;
+        self.sim.state = ModelState::InitializationMode;
+        Ok(Status::Ok)
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        const F: &str = "fmi2ExitInitializationMode";
+        self.check(Call::ExitInitializationMode, F)?;
+        let sim = &mut self.sim;
+        match sim.model.initialize(&mut sim.values, sim.start_time, &self.log) {
+            Ok(status) => {
+                self.check_outputs_finite(F)?;
+                self.sim.state = ModelState::StepComplete;
+                Ok(status)
+            }
+            Err(message) => {
+                self.sim.state = ModelState::Error;
+                Err(self.refuse(F, &message))
+            }
+        }
+    }
+
+    pub fn terminate(&mut self) -> CallResult {
+        self.check(Call::Terminate, "fmi2Terminate")?;
+        self.sim.state = ModelState::Terminated;
+        Ok(Status::Ok)
+    }
+
+    pub fn reset(&mut self) -> CallResult {
+        self.check(Call::Reset, "fmi2Reset")?;
+        self.sim = SimulationState::fresh();
+        Ok(Status::Ok)
+    }
+
+    // ---- getting and setting variables ---------------------------------------------------------
+
+    fn lookup(&self, function: &str, vr: u32, t: VarType) -> Result<&'static Variable, Status> {
+        match M::interface().variable(vr) {
+            Some(v) if v.var_type() == t => Ok(v),
+            Some(v) => Err(self.refuse(
+                function,
+                &format!("value reference {vr} is {} of type {:?}, not {:?}", v.name, v.var_type(), t),
+            )),
+            None => Err(self.refuse(
+                function,
+                &format!("unknown value reference {vr} (no such variable in {})", M::interface().info.model_name),
+            )),
+        }
+    }
+
+    fn get<T: Copy>(&self, function: &str, t: VarType, vrs: &[u32], out: &mut [T], read: impl Fn(&Values, usize) -> T) -> CallResult {
+        self.check(Call::Get, function)?;
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let v = self.lookup(function, *vr, t)?;
+            *slot = read(&self.sim.values, v.slot);
+        }
+        Ok(Status::Ok)
+    }
+
+    pub fn get_real(&self, vrs: &[u32], out: &mut [f64]) -> CallResult {
+        self.get("fmi2GetReal", VarType::Real, vrs, out, |values, slot| values.real[slot])
+    }
+
+    pub fn get_integer(&self, vrs: &[u32], out: &mut [i32]) -> CallResult {
+        self.get("fmi2GetInteger", VarType::Integer, vrs, out, |values, slot| values.integer[slot])
+    }
+
+    /// Booleans travel as fmi2Boolean (C int: 0 false, anything else true).
+    pub fn get_boolean(&self, vrs: &[u32], out: &mut [i32]) -> CallResult {
+        self.get("fmi2GetBoolean", VarType::Boolean, vrs, out, |values, slot| values.boolean[slot] as i32)
+    }
+
+    /// Whether `v` may be written now (FMI 2.0 section 4.2.4: inputs and tunable parameters
+    /// during stepping, anything with a start value before initialization ends).
+    fn check_writable(&self, function: &str, v: &Variable) -> Result<(), Status> {
+        let before_init_end = matches!(self.sim.state, ModelState::Instantiated | ModelState::InitializationMode);
+        match v.causality {
+            Causality::Output | Causality::Local => Err(self.refuse(
+                function,
+                &format!("{} is {}; only inputs and parameters can be set", v.name, if v.causality == Causality::Output { "an output" } else { "a local variable" }),
+            )),
+            Causality::Parameter if v.variability == Variability::Fixed && !before_init_end => Err(self.refuse(
+                function,
+                &format!("{} is a fixed parameter; it can only be set before fmi2ExitInitializationMode", v.name),
+            )),
+            _ => Ok(()),
+        }
+    }
+
+    fn check_range(&self, function: &str, v: &Variable, value: f64) -> Result<(), Status> {
+        if !value.is_finite() {
+            return Err(self.refuse(function, &format!("{} = {value} is not a finite number", v.name)));
+        }
+        let (min, max) = (v.signal.min.unwrap_or(f64::NEG_INFINITY), v.signal.max.unwrap_or(f64::INFINITY));
+        if value < min || value > max {
+            let unit = v.signal.unit.map(|u| u.name).unwrap_or("");
+            return Err(self.refuse(
+                function,
+                &format!("{} = {value} {unit} is outside its physical range [{min}, {max}]", v.name),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Validates every value before writing any, so a refused call changes nothing.
+    fn set<T: Copy + Into<f64>>(&mut self, function: &str, t: VarType, vrs: &[u32], values: &[T], write: impl Fn(&mut Values, usize, T)) -> CallResult {
+        self.check(Call::Set, function)?;
+        for (vr, value) in vrs.iter().zip(values) {
+            let v = self.lookup(function, *vr, t)?;
+            self.check_writable(function, v)?;
+            self.check_range(function, v, (*value).into())?;
+        }
+        for (vr, value) in vrs.iter().zip(values) {
+            let slot = M::interface().variables[*vr as usize].slot;
+            write(&mut self.sim.values, slot, *value);
+        }
+        Ok(Status::Ok)
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        self.set("fmi2SetReal", VarType::Real, vrs, values, |store, slot, x| store.real[slot] = x)
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        self.set("fmi2SetInteger", VarType::Integer, vrs, values, |store, slot, x| store.integer[slot] = x)
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        self.set("fmi2SetBoolean", VarType::Boolean, vrs, values, |store, slot, x| store.boolean[slot] = x != 0)
+    }
+
+    /// The FMUs have no String variables: any value reference is unknown.
+    pub fn string_access(&self, function: &str, vrs: &[u32], call: Call) -> CallResult {
+        self.check(call, function)?;
+        match vrs.first() {
+            None => Ok(Status::Ok),
+            Some(vr) => Err(self.refuse(function, &format!("unknown value reference {vr} (the model has no String variables)"))),
+        }
+    }
+
+    // ---- co-simulation -------------------------------------------------------------------------
+
+    fn check_outputs_finite(&mut self, function: &str) -> Result<(), Status> {
+        if let Some(slot) = self.sim.values.real.iter().position(|x| !x.is_finite()) {
+            let name = M::interface()
+                .variables
+                .iter()
+                .find(|v| v.var_type() == VarType::Real && v.slot == slot)
+                .map(|v| v.name.as_str())
+                .unwrap_or("?");
+            self.sim.state = ModelState::Error;
+            return Err(self.refuse(function, &format!("the model computed a non-finite value for {name}")));
+        }
+        Ok(())
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        const F: &str = "fmi2DoStep";
+        self.check(Call::DoStep, F)?;
+        if !(h.is_finite() && h > 0.0) {
+            return Err(self.refuse(F, &format!("communicationStepSize {h} must be positive and finite")));
+        }
+        if !self.sim.clock.agrees_with(t, h) {
+            return Err(self.refuse(
+                F,
+                &format!("currentCommunicationPoint {t} is not the FMU's time {}", self.sim.clock.now()),
+            ));
+        }
+        let next = self.sim.clock.after(h);
+        if let Some(stop) = self.sim.stop_time {
+            if next > stop + 1e-9 * stop.abs().max(1.0) {
+                return Err(self.refuse(F, &format!("a step to {next} s passes the stop time {stop} s")));
+            }
+        }
+        let sim = &mut self.sim;
+        let now = sim.clock.now();
+        match sim.model.do_step(&mut sim.values, now, h, &self.log) {
+            Ok(status) => {
+                self.check_outputs_finite(F)?;
+                self.sim.clock.advance(h);
+                Ok(status)
+            }
+            Err(message) => {
+                self.sim.state = ModelState::Error;
+                Err(self.refuse(F, &format!("at t = {now} s: {message}")))
+            }
+        }
+    }
+
+    pub fn last_successful_time(&self) -> Result<f64, Status> {
+        self.check(Call::GetStatus, "fmi2GetRealStatus")?;
+        Ok(self.sim.clock.now())
+    }
+
+    pub fn terminated(&self) -> Result<bool, Status> {
+        self.check(Call::GetStatus, "fmi2GetBooleanStatus")?;
+        Ok(self.sim.terminated || self.sim.state == ModelState::Terminated)
+    }
+
+    /// A function this FMU does not provide (capability flags false): fmi2Error with a reason.
+    pub fn unsupported(&self, function: &str, reason: &str) -> Status {
+        if let Err(status) = self.check(Call::Unsupported, function) {
+            return status;
+        }
+        self.refuse(function, reason)
+    }
+
+    // ---- FMU state -----------------------------------------------------------------------------
+
+    fn owns(&self, state: *mut SimulationState<M>) -> bool {
+        !state.is_null() && self.saved.contains(&state)
+    }
+
+    /// fmi2GetFMUstate: a new state, or `existing` overwritten when it is one of ours.
+    pub fn get_fmu_state(&mut self, existing: *mut SimulationState<M>) -> Result<*mut SimulationState<M>, Status> {
+        self.check(Call::FmuState, "fmi2GetFMUstate")?;
+        if self.owns(existing) {
+            // SAFETY: `existing` is a live box owned by this instance.
+            unsafe { *existing = self.sim.clone() };
+            return Ok(existing);
+        }
+        let state = Box::into_raw(Box::new(self.sim.clone()));
+        self.saved.push(state);
+        Ok(state)
+    }
+
+    pub fn set_fmu_state(&mut self, state: *mut SimulationState<M>) -> CallResult {
+        const F: &str = "fmi2SetFMUstate";
+        self.check(Call::FmuState, F)?;
+        if !self.owns(state) {
+            return Err(self.refuse(F, "the FMU state was not created by this instance, or was freed"));
+        }
+        // SAFETY: `state` is a live box owned by this instance.
+        self.sim = unsafe { (*state).clone() };
+        Ok(Status::Ok)
+    }
+
+    pub fn free_fmu_state(&mut self, state: *mut SimulationState<M>) -> CallResult {
+        const F: &str = "fmi2FreeFMUstate";
+        self.check(Call::FmuState, F)?;
+        if state.is_null() {
+            return Ok(Status::Ok);
+        }
+        if !self.owns(state) {
+            return Err(self.refuse(F, "the FMU state was not created by this instance, or was already freed"));
+        }
+        self.saved.retain(|s| *s != state);
+        // SAFETY: removed from `saved`, so this is the only owner.
+        drop(unsafe { Box::from_raw(state) });
+        Ok(Status::Ok)
+    }
+
+    pub fn serialize_fmu_state(&self, function: &str, state: *mut SimulationState<M>) -> Result<Vec<u8>, Status> {
+        self.check(Call::FmuState, function)?;
+        if !self.owns(state) {
+            return Err(self.refuse(function, "the FMU state was not created by this instance, or was freed"));
+        }
+        // SAFETY: `state` is a live box owned by this instance.
+        fmu_state::encode(unsafe { &*state }).map_err(|m| self.refuse(function, &m))
+    }
+
+    pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Result<*mut SimulationState<M>, Status> {
+        const F: &str = "fmi2DeSerializeFMUstate";
+        self.check(Call::FmuState, F)?;
+        let decoded = fmu_state::decode::<M>(bytes).map_err(|m| self.refuse(F, &m))?;
+        let state = Box::into_raw(Box::new(decoded));
+        self.saved.push(state);
+        Ok(state)
+    }
+}
+
+impl<M: Model> Drop for Instance<M> {
+    fn drop(&mut self) {
+        for state in self.saved.drain(..) {
+            // SAFETY: every pointer in `saved` is a box owned by this instance.
+            drop(unsafe { Box::from_raw(state) });
+        }
+    }
+}

@@ -1,0 +1,1073 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{e319acba-a2e4-61bf-69f6-12725ecb16d4}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="K">
+      <BaseUnit K="1"/>
+      <DisplayUnit name="degC" factor="1.0" offset="-273.15"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001"/>
+    </Unit>
+    <Unit name="kg/s">
+      <BaseUnit kg="1" s="-1"/>
+      <DisplayUnit name="kg/h" factor="3600.0"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000.0"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100.0"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error or fmi2Fatal (always reported)"/>
+    <Category name="logCalls" description="Every FMI function call"/>
+    <Category name="logAll" description="Everything"/>
+    <Category name="logEvents" description="Controller events: start phases, sensor failures, misfires, alarms"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.0001"/>
+  <ModelVariables>
+    <ScalarVariable name="T_ex[1]" valueReference="0" description="Exhaust gas temperature at the exhaust port of cylinder A1, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[2]" valueReference="1" description="Exhaust gas temperature at the exhaust port of cylinder A2, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[3]" valueReference="2" description="Exhaust gas temperature at the exhaust port of cylinder A3, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[4]" valueReference="3" description="Exhaust gas temperature at the exhaust port of cylinder A4, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[5]" valueReference="4" description="Exhaust gas temperature at the exhaust port of cylinder A5, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[6]" valueReference="5" description="Exhaust gas temperature at the exhaust port of cylinder A6, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[7]" valueReference="6" description="Exhaust gas temperature at the exhaust port of cylinder A7, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[8]" valueReference="7" description="Exhaust gas temperature at the exhaust port of cylinder A8, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[9]" valueReference="8" description="Exhaust gas temperature at the exhaust port of cylinder A9, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[10]" valueReference="9" description="Exhaust gas temperature at the exhaust port of cylinder A10, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[11]" valueReference="10" description="Exhaust gas temperature at the exhaust port of cylinder B1, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[12]" valueReference="11" description="Exhaust gas temperature at the exhaust port of cylinder B2, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[13]" valueReference="12" description="Exhaust gas temperature at the exhaust port of cylinder B3, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[14]" valueReference="13" description="Exhaust gas temperature at the exhaust port of cylinder B4, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[15]" valueReference="14" description="Exhaust gas temperature at the exhaust port of cylinder B5, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[16]" valueReference="15" description="Exhaust gas temperature at the exhaust port of cylinder B6, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[17]" valueReference="16" description="Exhaust gas temperature at the exhaust port of cylinder B7, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[18]" valueReference="17" description="Exhaust gas temperature at the exhaust port of cylinder B8, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[19]" valueReference="18" description="Exhaust gas temperature at the exhaust port of cylinder B9, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ex[20]" valueReference="19" description="Exhaust gas temperature at the exhaust port of cylinder B10, as its thermocouple reads it (sensor lag and range included)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[1]" valueReference="20" description="In-cylinder pressure of cylinder A1, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[2]" valueReference="21" description="In-cylinder pressure of cylinder A2, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[3]" valueReference="22" description="In-cylinder pressure of cylinder A3, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[4]" valueReference="23" description="In-cylinder pressure of cylinder A4, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[5]" valueReference="24" description="In-cylinder pressure of cylinder A5, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[6]" valueReference="25" description="In-cylinder pressure of cylinder A6, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[7]" valueReference="26" description="In-cylinder pressure of cylinder A7, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[8]" valueReference="27" description="In-cylinder pressure of cylinder A8, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[9]" valueReference="28" description="In-cylinder pressure of cylinder A9, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[10]" valueReference="29" description="In-cylinder pressure of cylinder A10, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[11]" valueReference="30" description="In-cylinder pressure of cylinder B1, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[12]" valueReference="31" description="In-cylinder pressure of cylinder B2, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[13]" valueReference="32" description="In-cylinder pressure of cylinder B3, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[14]" valueReference="33" description="In-cylinder pressure of cylinder B4, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[15]" valueReference="34" description="In-cylinder pressure of cylinder B5, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[16]" valueReference="35" description="In-cylinder pressure of cylinder B6, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[17]" valueReference="36" description="In-cylinder pressure of cylinder B7, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[18]" valueReference="37" description="In-cylinder pressure of cylinder B8, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[19]" valueReference="38" description="In-cylinder pressure of cylinder B9, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cyl[20]" valueReference="39" description="In-cylinder pressure of cylinder B10, instantaneous (cylinder-pressure sensor)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine_speed" valueReference="40" description="Mean crankshaft speed over the last 720 deg CA" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="crank_speed" valueReference="41" description="Instantaneous crankshaft angular speed" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="crank_angle" valueReference="42" description="Crank angle in the cycle, 0 .. 4 pi, 0 = firing TDC of cylinder A1" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="turbo_speed_A" valueReference="43" description="Turbocharger shaft speed, bank A" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="turbo_speed_B" valueReference="44" description="Turbocharger shaft speed, bank B" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost_pressure" valueReference="45" description="Charge-air pressure in the receiver after the intercooler (absolute)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boost_temperature" valueReference="46" description="Charge-air temperature after the intercooler (T_s of equations 5-6)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail_pressure" valueReference="47" description="Common-rail fuel pressure (absolute)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="brake_power" valueReference="48" description="Power delivered at the flywheel" causality="input" variability="continuous">
+      <Real unit="W" displayUnit="kW" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="brake_torque" valueReference="49" description="Torque delivered at the flywheel" causality="input" variability="continuous">
+      <Real unit="N.m" displayUnit="kN.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="exhaust_pressure_A" valueReference="50" description="Exhaust manifold pressure before the turbine, bank A" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="exhaust_pressure_B" valueReference="51" description="Exhaust manifold pressure before the turbine, bank B" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="101325.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="turbine_inlet_temperature_A" valueReference="52" description="Turbine inlet gas temperature, bank A" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="turbine_inlet_temperature_B" valueReference="53" description="Turbine inlet gas temperature, bank B" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" start="298.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_mass_flow" valueReference="54" description="Fuel injected, all cylinders" causality="input" variability="continuous">
+      <Real unit="kg/s" displayUnit="kg/h" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="air_mass_flow" valueReference="55" description="Air flow through the compressors" causality="input" variability="continuous">
+      <Real unit="kg/s" displayUnit="kg/h" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_setpoint" valueReference="56" description="Engine speed demanded by the operator" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="220.0" start="157.07963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="start_request" valueReference="57" description="Operator&apos;s start request: true starts the engine and keeps it running" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[1]" valueReference="58" description="Start of the pilot injection of cylinder A1, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[2]" valueReference="59" description="Start of the pilot injection of cylinder A2, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[3]" valueReference="60" description="Start of the pilot injection of cylinder A3, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[4]" valueReference="61" description="Start of the pilot injection of cylinder A4, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[5]" valueReference="62" description="Start of the pilot injection of cylinder A5, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[6]" valueReference="63" description="Start of the pilot injection of cylinder A6, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[7]" valueReference="64" description="Start of the pilot injection of cylinder A7, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[8]" valueReference="65" description="Start of the pilot injection of cylinder A8, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[9]" valueReference="66" description="Start of the pilot injection of cylinder A9, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[10]" valueReference="67" description="Start of the pilot injection of cylinder A10, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[11]" valueReference="68" description="Start of the pilot injection of cylinder B1, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[12]" valueReference="69" description="Start of the pilot injection of cylinder B2, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[13]" valueReference="70" description="Start of the pilot injection of cylinder B3, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[14]" valueReference="71" description="Start of the pilot injection of cylinder B4, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[15]" valueReference="72" description="Start of the pilot injection of cylinder B5, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[16]" valueReference="73" description="Start of the pilot injection of cylinder B6, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[17]" valueReference="74" description="Start of the pilot injection of cylinder B7, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[18]" valueReference="75" description="Start of the pilot injection of cylinder B8, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[19]" valueReference="76" description="Start of the pilot injection of cylinder B9, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_soi[20]" valueReference="77" description="Start of the pilot injection of cylinder B10, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[1]" valueReference="78" description="Start of the main injection of cylinder A1, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[2]" valueReference="79" description="Start of the main injection of cylinder A2, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[3]" valueReference="80" description="Start of the main injection of cylinder A3, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[4]" valueReference="81" description="Start of the main injection of cylinder A4, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[5]" valueReference="82" description="Start of the main injection of cylinder A5, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[6]" valueReference="83" description="Start of the main injection of cylinder A6, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[7]" valueReference="84" description="Start of the main injection of cylinder A7, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[8]" valueReference="85" description="Start of the main injection of cylinder A8, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[9]" valueReference="86" description="Start of the main injection of cylinder A9, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[10]" valueReference="87" description="Start of the main injection of cylinder A10, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[11]" valueReference="88" description="Start of the main injection of cylinder B1, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[12]" valueReference="89" description="Start of the main injection of cylinder B2, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[13]" valueReference="90" description="Start of the main injection of cylinder B3, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[14]" valueReference="91" description="Start of the main injection of cylinder B4, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[15]" valueReference="92" description="Start of the main injection of cylinder B5, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[16]" valueReference="93" description="Start of the main injection of cylinder B6, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[17]" valueReference="94" description="Start of the main injection of cylinder B7, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[18]" valueReference="95" description="Start of the main injection of cylinder B8, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[19]" valueReference="96" description="Start of the main injection of cylinder B9, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_soi[20]" valueReference="97" description="Start of the main injection of cylinder B10, crank angle before its firing TDC" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[1]" valueReference="98" description="Start of the post injection of cylinder A1, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[2]" valueReference="99" description="Start of the post injection of cylinder A2, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[3]" valueReference="100" description="Start of the post injection of cylinder A3, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[4]" valueReference="101" description="Start of the post injection of cylinder A4, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[5]" valueReference="102" description="Start of the post injection of cylinder A5, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[6]" valueReference="103" description="Start of the post injection of cylinder A6, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[7]" valueReference="104" description="Start of the post injection of cylinder A7, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[8]" valueReference="105" description="Start of the post injection of cylinder A8, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[9]" valueReference="106" description="Start of the post injection of cylinder A9, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[10]" valueReference="107" description="Start of the post injection of cylinder A10, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[11]" valueReference="108" description="Start of the post injection of cylinder B1, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[12]" valueReference="109" description="Start of the post injection of cylinder B2, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[13]" valueReference="110" description="Start of the post injection of cylinder B3, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[14]" valueReference="111" description="Start of the post injection of cylinder B4, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[15]" valueReference="112" description="Start of the post injection of cylinder B5, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[16]" valueReference="113" description="Start of the post injection of cylinder B6, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[17]" valueReference="114" description="Start of the post injection of cylinder B7, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[18]" valueReference="115" description="Start of the post injection of cylinder B8, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[19]" valueReference="116" description="Start of the post injection of cylinder B9, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_soi[20]" valueReference="117" description="Start of the post injection of cylinder B10, crank angle before its firing TDC (negative: after TDC)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.0471975511965976" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[1]" valueReference="118" description="Energizing time of the pilot injection of cylinder A1; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[2]" valueReference="119" description="Energizing time of the pilot injection of cylinder A2; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[3]" valueReference="120" description="Energizing time of the pilot injection of cylinder A3; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[4]" valueReference="121" description="Energizing time of the pilot injection of cylinder A4; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[5]" valueReference="122" description="Energizing time of the pilot injection of cylinder A5; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[6]" valueReference="123" description="Energizing time of the pilot injection of cylinder A6; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[7]" valueReference="124" description="Energizing time of the pilot injection of cylinder A7; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[8]" valueReference="125" description="Energizing time of the pilot injection of cylinder A8; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[9]" valueReference="126" description="Energizing time of the pilot injection of cylinder A9; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[10]" valueReference="127" description="Energizing time of the pilot injection of cylinder A10; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[11]" valueReference="128" description="Energizing time of the pilot injection of cylinder B1; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[12]" valueReference="129" description="Energizing time of the pilot injection of cylinder B2; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[13]" valueReference="130" description="Energizing time of the pilot injection of cylinder B3; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[14]" valueReference="131" description="Energizing time of the pilot injection of cylinder B4; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[15]" valueReference="132" description="Energizing time of the pilot injection of cylinder B5; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[16]" valueReference="133" description="Energizing time of the pilot injection of cylinder B6; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[17]" valueReference="134" description="Energizing time of the pilot injection of cylinder B7; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[18]" valueReference="135" description="Energizing time of the pilot injection of cylinder B8; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[19]" valueReference="136" description="Energizing time of the pilot injection of cylinder B9; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_duration[20]" valueReference="137" description="Energizing time of the pilot injection of cylinder B10; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[1]" valueReference="138" description="Energizing time of the main injection of cylinder A1; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[2]" valueReference="139" description="Energizing time of the main injection of cylinder A2; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[3]" valueReference="140" description="Energizing time of the main injection of cylinder A3; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[4]" valueReference="141" description="Energizing time of the main injection of cylinder A4; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[5]" valueReference="142" description="Energizing time of the main injection of cylinder A5; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[6]" valueReference="143" description="Energizing time of the main injection of cylinder A6; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[7]" valueReference="144" description="Energizing time of the main injection of cylinder A7; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[8]" valueReference="145" description="Energizing time of the main injection of cylinder A8; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[9]" valueReference="146" description="Energizing time of the main injection of cylinder A9; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[10]" valueReference="147" description="Energizing time of the main injection of cylinder A10; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[11]" valueReference="148" description="Energizing time of the main injection of cylinder B1; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[12]" valueReference="149" description="Energizing time of the main injection of cylinder B2; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[13]" valueReference="150" description="Energizing time of the main injection of cylinder B3; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[14]" valueReference="151" description="Energizing time of the main injection of cylinder B4; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[15]" valueReference="152" description="Energizing time of the main injection of cylinder B5; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[16]" valueReference="153" description="Energizing time of the main injection of cylinder B6; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[17]" valueReference="154" description="Energizing time of the main injection of cylinder B7; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[18]" valueReference="155" description="Energizing time of the main injection of cylinder B8; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[19]" valueReference="156" description="Energizing time of the main injection of cylinder B9; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="main_duration[20]" valueReference="157" description="Energizing time of the main injection of cylinder B10; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[1]" valueReference="158" description="Energizing time of the post injection of cylinder A1; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[2]" valueReference="159" description="Energizing time of the post injection of cylinder A2; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[3]" valueReference="160" description="Energizing time of the post injection of cylinder A3; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[4]" valueReference="161" description="Energizing time of the post injection of cylinder A4; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[5]" valueReference="162" description="Energizing time of the post injection of cylinder A5; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[6]" valueReference="163" description="Energizing time of the post injection of cylinder A6; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[7]" valueReference="164" description="Energizing time of the post injection of cylinder A7; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[8]" valueReference="165" description="Energizing time of the post injection of cylinder A8; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[9]" valueReference="166" description="Energizing time of the post injection of cylinder A9; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[10]" valueReference="167" description="Energizing time of the post injection of cylinder A10; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[11]" valueReference="168" description="Energizing time of the post injection of cylinder B1; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[12]" valueReference="169" description="Energizing time of the post injection of cylinder B2; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[13]" valueReference="170" description="Energizing time of the post injection of cylinder B3; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[14]" valueReference="171" description="Energizing time of the post injection of cylinder B4; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[15]" valueReference="172" description="Energizing time of the post injection of cylinder B5; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[16]" valueReference="173" description="Energizing time of the post injection of cylinder B6; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[17]" valueReference="174" description="Energizing time of the post injection of cylinder B7; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[18]" valueReference="175" description="Energizing time of the post injection of cylinder B8; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[19]" valueReference="176" description="Energizing time of the post injection of cylinder B9; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_duration[20]" valueReference="177" description="Energizing time of the post injection of cylinder B10; 0 = no injection" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="starter_on" valueReference="178" description="Starter motor engaged" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="rail_pump_command" valueReference="179" description="High-pressure pump metering command, 0 (closed) .. 1 (full delivery)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[1]" valueReference="180" description="Fuel compensation ratio of cylinder A1 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[2]" valueReference="181" description="Fuel compensation ratio of cylinder A2 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[3]" valueReference="182" description="Fuel compensation ratio of cylinder A3 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[4]" valueReference="183" description="Fuel compensation ratio of cylinder A4 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[5]" valueReference="184" description="Fuel compensation ratio of cylinder A5 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[6]" valueReference="185" description="Fuel compensation ratio of cylinder A6 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[7]" valueReference="186" description="Fuel compensation ratio of cylinder A7 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[8]" valueReference="187" description="Fuel compensation ratio of cylinder A8 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[9]" valueReference="188" description="Fuel compensation ratio of cylinder A9 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[10]" valueReference="189" description="Fuel compensation ratio of cylinder A10 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[11]" valueReference="190" description="Fuel compensation ratio of cylinder B1 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[12]" valueReference="191" description="Fuel compensation ratio of cylinder B2 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[13]" valueReference="192" description="Fuel compensation ratio of cylinder B3 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[14]" valueReference="193" description="Fuel compensation ratio of cylinder B4 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[15]" valueReference="194" description="Fuel compensation ratio of cylinder B5 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[16]" valueReference="195" description="Fuel compensation ratio of cylinder B6 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[17]" valueReference="196" description="Fuel compensation ratio of cylinder B7 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[18]" valueReference="197" description="Fuel compensation ratio of cylinder B8 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[19]" valueReference="198" description="Fuel compensation ratio of cylinder B9 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_ratio[20]" valueReference="199" description="Fuel compensation ratio of cylinder B10 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[1]" valueReference="200" description="Status of cylinder A1: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[2]" valueReference="201" description="Status of cylinder A2: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[3]" valueReference="202" description="Status of cylinder A3: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[4]" valueReference="203" description="Status of cylinder A4: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[5]" valueReference="204" description="Status of cylinder A5: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[6]" valueReference="205" description="Status of cylinder A6: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[7]" valueReference="206" description="Status of cylinder A7: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[8]" valueReference="207" description="Status of cylinder A8: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[9]" valueReference="208" description="Status of cylinder A9: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[10]" valueReference="209" description="Status of cylinder A10: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[11]" valueReference="210" description="Status of cylinder B1: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[12]" valueReference="211" description="Status of cylinder B2: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[13]" valueReference="212" description="Status of cylinder B3: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[14]" valueReference="213" description="Status of cylinder B4: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[15]" valueReference="214" description="Status of cylinder B5: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[16]" valueReference="215" description="Status of cylinder B6: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[17]" valueReference="216" description="Status of cylinder B7: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[18]" valueReference="217" description="Status of cylinder B8: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[19]" valueReference="218" description="Status of cylinder B9: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder_status[20]" valueReference="219" description="Status of cylinder B10: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="alarm" valueReference="220" description="More misfiring cylinders than the alarm limit" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="shutdown" valueReference="221" description="More misfiring cylinders than the shutdown limit: all injection stopped" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_cv" valueReference="222" description="Coefficient of variation of the per-cylinder crankshaft angular acceleration over the last cycle" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="strategy" valueReference="223" description="Control strategy: 0 open loop (base map and governor), 1 exhaust temperature and instantaneous speed, 2 cylinder pressure" causality="parameter" variability="tunable">
+      <Integer min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="bore" valueReference="224" description="Cylinder bore, for IMEP from cylinder pressure" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.05" max="0.5" start="0.17"/>
+    </ScalarVariable>
+    <ScalarVariable name="stroke" valueReference="225" description="Piston stroke, for IMEP from cylinder pressure" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.05" max="0.6" start="0.215"/>
+    </ScalarVariable>
+    <ScalarVariable name="connecting_rod_ratio" valueReference="226" description="Crank radius over connecting-rod length, for IMEP from cylinder pressure" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.15" max="0.4" start="0.25"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

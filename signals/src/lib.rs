@@ -1,0 +1,20 @@
+//! The signal table shared by the engine plant FMU and the CUC controller FMU.
+//!
+//! This crate is the single source of truth for the interface of
+//! `../shared/reference/signals.md`: every variable's name, value reference, type, causality,
+//! variability, start value, unit and description is defined here once. The FMI runtime
+//! (`fmi-export`) generates `modelDescription.xml` and the value-reference dispatch from it, and
+//! the models read and write their inputs and outputs through the [`Port`]s it hands out.
+
+pub mod cylinders;
+pub mod units;
+pub mod signal;
+pub mod interface;
+pub mod values;
+pub mod engine;
+pub mod controller;
+
+pub use interface::{Interface, InterfaceBuilder, ModelInfo, Port, Variable};
+pub use signal::{Causality, Initial, Signal, Start, VarType, Variability};
+pub use units::{DisplayUnit, Unit};
+pub use values::Values;
