@@ -1,0 +1,32 @@
+//! The checked-in modelDescription/*.xml must be exactly what the signal table generates.
+//! Regenerate with `cargo run -p fmu-tool -- xml modelDescription` after changing the table.
+
+use std::path::PathBuf;
+
+use fmi_export::model_description::model_description;
+
+fn checked_in(name: &str) -> String {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../modelDescription").join(format!("{name}.xml"));
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
+}
+
+fn assert_same(generated: &str, name: &str) {
+    let file = checked_in(name);
+    if generated != file {
+        let line = generated.lines().zip(file.lines()).position(|(a, b)| a != b).map(|i| i + 1);
+        panic!(
+            "modelDescription/{name}.xml differs from the signal table (first differing line {line:?}); \
+             run `cargo run -p fmu-tool -- xml modelDescription`"
+        );
+    }
+}
+
+#[test]
+fn engine_model_description_matches_the_signal_table() {
+    assert_same(&model_description(signals::engine::interface()), "CHD622V20_Engine");
+}
+
+#[test]
+fn controller_model_description_matches_the_signal_table() {
+    assert_same(&model_description(signals::controller::interface()), "CUC_Controller");
+}
