@@ -1,14 +1,81 @@
-//! The engine model as the FMI runtime sees it: interface, initialization and stepping.
-//!
-//! The crank-angle-resolved physics (the plant issue) is not in yet: the model keeps its
-//! interface and reports its outputs at their start values.
+//! The engine model as the FMI runtime sees it: reads the inputs and parameters, advances the
+//! plant in crank-angle-limited sub-steps across the communication step, writes the outputs.
 
 use fmi_export::{Logger, Model, Status};
 use serde::{Deserialize, Serialize};
+use signals::cylinders::CYLINDERS;
+use signals::engine::{ports, EnginePorts};
 use signals::{Interface, Values};
 
-#[derive(Debug, Clone, Default, Serialize, Deserialize)]
-pub struct EngineModel {}
+use crate::plant::{Build, Commands, Plant};
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct EngineModel {
+    plant: Option<Plant>,
+}
+
+fn array(values: &[f64]) -> [f64; CYLINDERS] {
+    let mut out = [0.0; CYLINDERS];
+    out.copy_from_slice(values);
+    out
+}
+
+/// The step's commands from the FMU's inputs and tunable parameters.
+pub fn commands(values: &Values, p: &EnginePorts) -> Commands {
+    let mut faults = [0; CYLINDERS];
+    faults.copy_from_slice(values.integers(p.thermocouple_fault));
+    Commands {
+        soi: [array(values.reals(p.pilot_soi)), array(values.reals(p.main_soi)), array(values.reals(p.post_soi))],
+        duration: [
+            array(values.reals(p.pilot_duration)),
+            array(values.reals(p.main_duration)),
+            array(values.reals(p.post_duration)),
+        ],
+        starter_on: values.boolean(p.starter_on),
+        rail_pump_command: values.real(p.rail_pump_command),
+        load_torque: values.real(p.load_torque),
+        ambient_temperature: values.real(p.ambient_temperature),
+        coolant_temperature: values.real(p.coolant_temperature),
+        injector_deviation: array(values.reals(p.injector_deviation)),
+        tdc_offset: array(values.reals(p.tdc_offset)),
+        thermocouple_fault: faults,
+        cyclic_variation: values.real(p.cyclic_variation),
+    }
+}
+
+/// Writes the plant's sensor outputs and cycle results.
+pub fn write_outputs(plant: &Plant, values: &mut Values, p: &EnginePorts) {
+    values.reals_mut(p.exhaust_temperature_sensor).copy_from_slice(&plant.thermocouple_reading);
+    values.reals_mut(p.cylinder_pressure).copy_from_slice(&plant.pressure);
+    values.set_real(p.engine_speed, plant.mean_speed);
+    values.set_real(p.crank_speed, plant.speed);
+    values.set_real(p.crank_angle, plant.crank_angle);
+    values.set_real(p.turbo_speed_a, plant.turbochargers[0].speed);
+    values.set_real(p.turbo_speed_b, plant.turbochargers[1].speed);
+    values.set_real(p.boost_pressure, plant.receiver.pressure());
+    values.set_real(p.boost_temperature, plant.boost_temperature);
+    values.set_real(p.rail_pressure, plant.rail.pressure);
+    values.set_real(p.brake_torque, plant.brake_torque);
+    values.set_real(p.brake_power, plant.brake_torque * plant.mean_speed);
+    values.set_real(p.exhaust_pressure_a, plant.manifolds[0].pressure());
+    values.set_real(p.exhaust_pressure_b, plant.manifolds[1].pressure());
+    values.set_real(p.turbine_inlet_temperature_a, plant.manifolds[0].temperature());
+    values.set_real(p.turbine_inlet_temperature_b, plant.manifolds[1].temperature());
+    let cycle_time = 4.0 * std::f64::consts::PI / plant.mean_speed.max(1e-3);
+    let fuel_per_cycle: f64 = plant.results.fuel_mass.iter().sum();
+    values.set_real(p.fuel_mass_flow, if plant.mean_speed > 1.0 { fuel_per_cycle / cycle_time } else { 0.0 });
+    values.set_real(p.air_mass_flow, plant.compressor_flow[0] + plant.compressor_flow[1]);
+    values.reals_mut(p.imep).copy_from_slice(&plant.results.imep);
+    values.reals_mut(p.p_max).copy_from_slice(&plant.results.p_max);
+    values.reals_mut(p.fuel_mass).copy_from_slice(&plant.results.fuel_mass);
+    values.reals_mut(p.exhaust_gas_temperature).copy_from_slice(&plant.results.exhaust_gas_temperature);
+}
+
+impl EngineModel {
+    pub fn plant(&self) -> Option<&Plant> {
+        self.plant.as_ref()
+    }
+}
 
 impl Model for EngineModel {
     fn interface() -> &'static Interface {
@@ -16,14 +83,37 @@ impl Model for EngineModel {
     }
 
     fn instantiate(_values: &Values) -> Self {
-        EngineModel {}
+        EngineModel { plant: None }
     }
 
-    fn initialize(&mut self, _values: &mut Values, _start_time: f64, _log: &Logger) -> Result<Status, String> {
+    fn initialize(&mut self, values: &mut Values, _start_time: f64, _log: &Logger) -> Result<Status, String> {
+        let p = ports();
+        let build = Build { rod_ratio: values.real(p.connecting_rod_ratio), inertia: values.real(p.engine_inertia) + values.real(p.load_inertia) };
+        let plant = Plant::new(build, values.real(p.initial_speed), values.real(p.ambient_temperature), values.integer(p.seed));
+        write_outputs(&plant, values, p);
+        self.plant = Some(plant);
         Ok(Status::Ok)
     }
 
-    fn do_step(&mut self, _values: &mut Values, _time: f64, _step: f64, _log: &Logger) -> Result<Status, String> {
+    fn do_step(&mut self, values: &mut Values, _time: f64, step: f64, _log: &Logger) -> Result<Status, String> {
+        let p = ports();
+        let plant = self.plant.as_mut().ok_or("the engine was not initialized")?;
+        let commands = commands(values, p);
+        // sub-steps of at most MAX_STEP_ANGLE at the current speed, ending exactly at t + h
+        let mut remaining = step;
+        while remaining > 0.0 {
+            let dt = plant.step_size().min(remaining);
+            plant.advance(dt, &commands);
+            remaining -= dt;
+            if remaining < 1e-15 {
+                break;
+            }
+        }
+        write_outputs(plant, values, p);
         Ok(Status::Ok)
+    }
+
+    fn validate(&self) -> Result<(), String> {
+        Ok(())
     }
 }

@@ -1,0 +1,157 @@
+//! Gas exchange: valve lift curves and flow areas, isentropic orifice flow, and the plenums
+//! (charge-air receiver, one exhaust manifold per bank) that fill and empty.
+
+use serde::{Deserialize, Serialize};
+
+use crate::gas;
+
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+/// Valve timing in the cylinder's own angle (0 = firing TDC, 2π = gas-exchange TDC).
+pub const EXHAUST_OPENS: f64 = 130.0 * DEG;
+pub const EXHAUST_CLOSES: f64 = 390.0 * DEG;
+pub const INTAKE_OPENS: f64 = 330.0 * DEG;
+pub const INTAKE_CLOSES: f64 = 575.0 * DEG;
+
+/// Two valves each: diameter, maximum lift, flow coefficient.
+const INTAKE_VALVE: (f64, f64, f64) = (0.056, 0.016, 0.62);
+const EXHAUST_VALVE: (f64, f64, f64) = (0.052, 0.016, 0.62);
+
+/// Effective flow area, m², of a valve pair opening at `opens` and closing at `closes`.
+#[inline]
+fn valve_area(theta: f64, opens: f64, closes: f64, valve: (f64, f64, f64)) -> f64 {
+    if theta <= opens || theta >= closes {
+        return 0.0;
+    }
+    let (diameter, max_lift, cd) = valve;
+    let phase = std::f64::consts::PI * (theta - opens) / (closes - opens);
+    let lift = max_lift * phase.sin().powi(2);
+    // curtain area, limited by the port throat (a quarter of the diameter's lift)
+    let curtain = std::f64::consts::PI * diameter * lift.min(0.25 * diameter);
+    2.0 * cd * curtain
+}
+
+#[inline]
+pub fn intake_area(theta: f64) -> f64 {
+    valve_area(theta, INTAKE_OPENS, INTAKE_CLOSES, INTAKE_VALVE)
+}
+
+#[inline]
+pub fn exhaust_area(theta: f64) -> f64 {
+    valve_area(theta, EXHAUST_OPENS, EXHAUST_CLOSES, EXHAUST_VALVE)
+}
+
+/// Whether both valves are shut (no flow to compute).
+#[inline]
+pub fn valves_closed(theta: f64) -> bool {
+    theta >= INTAKE_CLOSES || theta <= EXHAUST_OPENS
+}
+
+/// Isentropic flow through an orifice of effective area `area`, kg/s, positive from the
+/// upstream side (p_up, T_up) to the downstream pressure p_down; choked below the critical
+/// pressure ratio. Near equal pressures the flow is linearized so explicit steps stay stable.
+#[inline]
+pub fn orifice_flow(area: f64, p_up: f64, t_up: f64, p_down: f64, gamma: f64) -> f64 {
+    let ratio = (p_down / p_up).clamp(0.0, 1.0);
+    let critical = (2.0 / (gamma + 1.0)).powf(gamma / (gamma - 1.0));
+    let g = if ratio <= critical {
+        (gamma * (2.0 / (gamma + 1.0)).powf((gamma + 1.0) / (gamma - 1.0))).sqrt()
+    } else if ratio > 0.995 {
+        // Ψ(r) → 0 like sqrt(1 − r); blend linearly to zero over the last half percent
+        let at = 0.995f64;
+        psi(at, gamma) * (1.0 - ratio) / (1.0 - at)
+    } else {
+        psi(ratio, gamma)
+    };
+    area * p_up / (gas::GAS_CONSTANT * t_up).sqrt() * g
+}
+
+#[inline]
+fn psi(ratio: f64, gamma: f64) -> f64 {
+    (2.0 * gamma / (gamma - 1.0) * (ratio.powf(2.0 / gamma) - ratio.powf((gamma + 1.0) / gamma))).max(0.0).sqrt()
+}
+
+/// Signed flow from side a to side b through one orifice.
+#[inline]
+pub fn signed_flow(area: f64, p_a: f64, t_a: f64, g_a: f64, p_b: f64, t_b: f64, g_b: f64) -> f64 {
+    if area <= 0.0 {
+        0.0
+    } else if p_a >= p_b {
+        orifice_flow(area, p_a, t_a, p_b, g_a)
+    } else {
+        -orifice_flow(area, p_b, t_b, p_a, g_b)
+    }
+}
+
+/// A gas volume filled and emptied by flows: mass, internal energy, burned-gas mass.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+pub struct Plenum {
+    pub volume: f64,
+    pub mass: f64,
+    pub energy: f64,
+    pub burned_mass: f64,
+}
+
+impl Plenum {
+    pub fn new(volume: f64, pressure: f64, temperature: f64, burned_fraction: f64) -> Self {
+        let mass = pressure * volume / (gas::GAS_CONSTANT * temperature);
+        Plenum {
+            volume,
+            mass,
+            energy: mass * gas::internal_energy(temperature, burned_fraction),
+            burned_mass: mass * burned_fraction,
+        }
+    }
+
+    #[inline]
+    pub fn burned_fraction(&self) -> f64 {
+        (self.burned_mass / self.mass).clamp(0.0, 1.0)
+    }
+
+    #[inline]
+    pub fn temperature(&self) -> f64 {
+        gas::temperature(self.energy / self.mass, self.burned_fraction())
+    }
+
+    #[inline]
+    pub fn pressure(&self) -> f64 {
+        self.mass * gas::GAS_CONSTANT * self.temperature() / self.volume
+    }
+
+    /// Adds (positive) or removes (negative) `mass` carrying enthalpy `enthalpy` per kg and
+    /// burned fraction `burned`.
+    #[inline]
+    pub fn exchange(&mut self, mass: f64, enthalpy: f64, burned: f64) {
+        self.mass += mass;
+        self.energy += mass * enthalpy;
+        self.burned_mass += mass * burned;
+        self.mass = self.mass.max(1e-9);
+        self.burned_mass = self.burned_mass.clamp(0.0, self.mass);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn choked_flow_matches_the_textbook_value() {
+        // air at 300 K, 2 bar through 1 cm² into vacuum: 0.0404 * A p / sqrt(T) kg/s
+        let flow = orifice_flow(1e-4, 2e5, 300.0, 0.0, 1.4);
+        let textbook = 0.0404 * 1e-4 * 2e5 / 300f64.sqrt();
+        assert!((flow - textbook).abs() / textbook < 0.01, "{flow} vs {textbook}");
+        assert_eq!(orifice_flow(1e-4, 2e5, 300.0, 2e5, 1.4), 0.0);
+        assert!(signed_flow(1e-4, 1e5, 300.0, 1.4, 2e5, 300.0, 1.4) < 0.0);
+    }
+
+    #[test]
+    fn valves_open_in_their_windows() {
+        assert_eq!(intake_area(100.0 * DEG), 0.0);
+        assert!(intake_area(450.0 * DEG) > 1e-3);
+        assert!(exhaust_area(250.0 * DEG) > 1e-3);
+        assert!(valves_closed(20.0 * DEG));
+        assert!(valves_closed(600.0 * DEG));
+        assert!(!valves_closed(200.0 * DEG));
+        assert!(!valves_closed(500.0 * DEG));
+    }
+}

@@ -1,0 +1,86 @@
+//! Slider-crank kinematics of the CHD622V20 (paper Table 1: bore 170 mm, stroke 215 mm,
+//! compression ratio 15). Angles in rad, 0 = the cylinder's firing TDC, one cycle = 4 pi.
+
+pub const BORE: f64 = 0.170;
+pub const STROKE: f64 = 0.215;
+pub const COMPRESSION_RATIO: f64 = 15.0;
+pub const PISTON_AREA: f64 = std::f64::consts::PI / 4.0 * BORE * BORE;
+pub const DISPLACEMENT: f64 = PISTON_AREA * STROKE;
+pub const CLEARANCE_VOLUME: f64 = DISPLACEMENT / (COMPRESSION_RATIO - 1.0);
+pub const CRANK_RADIUS: f64 = STROKE / 2.0;
+/// Bowl-in-piston and valve recesses enlarge the piston and head surface over the bore area.
+const SURFACE_FACTOR_PISTON: f64 = 1.3;
+
+/// Volume, its crank-angle derivative and the piston kinematics of one cylinder.
+#[derive(Debug, Clone, Copy)]
+pub struct Kinematics {
+    pub volume: f64,
+    /// dV/dθ, m³/rad
+    pub dvolume: f64,
+    /// ds/dθ of the piston, m/rad (lever arm of the gas force)
+    pub dpiston: f64,
+    /// d²s/dθ², m/rad² (second-order approximation, for the oscillating-mass torque)
+    pub d2piston: f64,
+    /// Wall areas: head, piston, liner (m²)
+    pub area_head: f64,
+    pub area_piston: f64,
+    pub area_liner: f64,
+}
+
+/// Slider-crank relations with `rod_ratio` = crank radius / connecting-rod length.
+#[inline]
+pub fn kinematics(theta: f64, rod_ratio: f64) -> Kinematics {
+    let (sin, cos) = theta.sin_cos();
+    let root = (1.0 - rod_ratio * rod_ratio * sin * sin).sqrt();
+    let rod = CRANK_RADIUS / rod_ratio;
+    let piston = CRANK_RADIUS * (1.0 - cos) + rod * (1.0 - root);
+    let dpiston = CRANK_RADIUS * sin * (1.0 + rod_ratio * cos / root);
+    let d2piston = CRANK_RADIUS * (cos + rod_ratio * (2.0 * cos * cos - 1.0));
+    let volume = CLEARANCE_VOLUME + PISTON_AREA * piston;
+    Kinematics {
+        volume,
+        dvolume: PISTON_AREA * dpiston,
+        dpiston,
+        d2piston,
+        area_head: PISTON_AREA,
+        area_piston: PISTON_AREA * SURFACE_FACTOR_PISTON,
+        area_liner: std::f64::consts::PI * BORE * (piston + CLEARANCE_VOLUME / PISTON_AREA),
+    }
+}
+
+/// Wraps an angle into [0, 4 pi).
+#[inline]
+pub fn wrap_cycle(theta: f64) -> f64 {
+    let cycle = 4.0 * std::f64::consts::PI;
+    let t = theta % cycle;
+    if t < 0.0 {
+        t + cycle
+    } else {
+        t
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn volumes_match_table_1() {
+        assert!((DISPLACEMENT - 4.880e-3).abs() < 1e-5, "{DISPLACEMENT}");
+        let tdc = kinematics(0.0, 0.25).volume;
+        let bdc = kinematics(PI, 0.25).volume;
+        assert!((tdc - CLEARANCE_VOLUME).abs() < 1e-12);
+        assert!((bdc / tdc - COMPRESSION_RATIO).abs() < 1e-9);
+    }
+
+    #[test]
+    fn dvolume_is_the_derivative_of_volume() {
+        for i in 0..72 {
+            let theta = i as f64 * 0.1;
+            let e = 1e-6;
+            let numeric = (kinematics(theta + e, 0.27).volume - kinematics(theta - e, 0.27).volume) / (2.0 * e);
+            assert!((numeric - kinematics(theta, 0.27).dvolume).abs() < 1e-9);
+        }
+    }
+}

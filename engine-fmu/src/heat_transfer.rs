@@ -1,0 +1,73 @@
+//! Wall heat transfer, equation 1 of the paper (Q_w = A α_w (T_c − T_w)), with the Woschni
+//! coefficient (engine-class-data.md): α = 3.26 p[kPa]^0.8 T^-0.53 D^-0.2 w^0.8.
+
+use serde::{Deserialize, Serialize};
+
+use crate::geometry::{Kinematics, BORE, DISPLACEMENT};
+
+/// Wall temperatures of head, piston and liner, K (typical for a loaded high-speed diesel).
+pub const WALL_TEMPERATURES: [f64; 3] = [560.0, 590.0, 430.0];
+
+/// Woschni C1: gas exchange and closed valves.
+const C1_GAS_EXCHANGE: f64 = 6.18;
+const C1_CLOSED: f64 = 2.28;
+/// Woschni C2 from the start of combustion through expansion (0 before), m/(s K).
+const C2_COMBUSTION: f64 = 3.24e-3;
+
+/// Reference state at inlet-valve closing, for Woschni's combustion term.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+pub struct ClosingState {
+    pub pressure: f64,
+    pub temperature: f64,
+    pub volume: f64,
+}
+
+/// Heat flow from gas to walls, W (equation 1 summed over head, piston, liner).
+#[inline]
+pub fn wall_heat_flow(
+    pressure: f64,
+    temperature: f64,
+    geometry: &Kinematics,
+    mean_piston_speed: f64,
+    valves_closed: bool,
+    combustion_started: bool,
+    closing: &ClosingState,
+) -> f64 {
+    let mut w = if valves_closed { C1_CLOSED } else { C1_GAS_EXCHANGE } * mean_piston_speed;
+    if valves_closed && combustion_started {
+        // motored pressure: polytropic compression/expansion from inlet closing
+        let motored = closing.pressure * (closing.volume / geometry.volume).powf(1.35);
+        let combustion = C2_COMBUSTION * DISPLACEMENT * closing.temperature / (closing.pressure * closing.volume)
+            * (pressure - motored).max(0.0);
+        w += combustion;
+    }
+    let w = w.max(0.1);
+    // powers through one ln each (powf is the costliest call in this model)
+    let alpha = 3.26 * (0.8 * (pressure * 1e-3).ln() - 0.53 * temperature.ln() + 0.8 * w.ln()).exp() * BORE.powf(-0.2);
+    let areas = [geometry.area_head, geometry.area_piston, geometry.area_liner];
+    let mut q = 0.0;
+    for i in 0..3 {
+        q += areas[i] * alpha * (temperature - WALL_TEMPERATURES[i]);
+    }
+    q
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde::{Deserialize, Serialize};
+
+use crate::geometry::kinematics;
+
+    #[test]
+    fn woschni_coefficient_has_the_right_magnitude() {
+        // near TDC of a loaded engine: ~100 bar, 1200 K, c_m 10.75 m/s gives 1–3 kW/(m² K)
+        let g = kinematics(0.0, 0.25);
+        let closing = ClosingState { pressure: 4e5, temperature: 330.0, volume: 5e-3 };
+        let q = wall_heat_flow(100e5, 1200.0, &g, 10.75, true, true, &closing);
+        let area: f64 = g.area_head + g.area_piston + g.area_liner;
+        let mean_wall = 560.0;
+        let alpha = q / (area * (1200.0 - mean_wall));
+        assert!((800.0..4000.0).contains(&alpha), "alpha {alpha}");
+    }
+}

@@ -1,0 +1,468 @@
+//! The whole engine: 20 cylinders (struct-of-arrays state, the same equations at phases 36°
+//! apart), intake receiver, exhaust manifolds, turbochargers, intercooler, common rail and
+//! crankshaft, advanced together by explicit Euler steps of at most `MAX_STEP_ANGLE`.
+
+use serde::{Deserialize, Serialize};
+use signals::cylinders::{firing_position, CYLINDERS};
+
+use crate::combustion::{self, CombustionState, LOWER_HEATING_VALUE, STOICHIOMETRIC_AIR_FUEL};
+use crate::crankshaft;
+use crate::cyclic_variation::MarsagliaPolar;
+use crate::fuel_system::{self, Rail};
+use crate::gas::{self, GAS_CONSTANT};
+use crate::gas_exchange::{self, Plenum};
+use crate::geometry::{self, DISPLACEMENT};
+use crate::heat_transfer::{self, ClosingState};
+use crate::intercooler;
+use crate::thermocouple;
+use crate::turbocharger::{self, Turbocharger};
+
+const PI: f64 = std::f64::consts::PI;
+const CYCLE: f64 = 4.0 * PI;
+pub const AMBIENT_PRESSURE: f64 = 101_325.0;
+/// Back pressure after the turbines (silencer, exhaust piping), Pa.
+const TURBINE_BACK_PRESSURE: f64 = 105_000.0;
+const RECEIVER_VOLUME: f64 = 0.15;
+const MANIFOLD_VOLUME: f64 = 0.06;
+pub const RATED_SPEED: f64 = 1500.0 * PI / 30.0;
+/// Largest crank-angle step of the integration, rad (0.5 deg CA).
+pub const MAX_STEP_ANGLE: f64 = 0.5 * PI / 180.0;
+/// Largest time step, s (bounds the step at low speed and at rest).
+pub const MAX_STEP_TIME: f64 = 1.0e-4;
+/// Speed-window ticks: one every 6 deg CA, 120 per cycle.
+const TICKS: usize = 120;
+
+/// Commands and boundary conditions for one step (the FMU's inputs and tunable parameters).
+#[derive(Debug, Clone, Copy)]
+pub struct Commands {
+    pub soi: [[f64; CYLINDERS]; 3],
+    pub duration: [[f64; CYLINDERS]; 3],
+    pub starter_on: bool,
+    pub rail_pump_command: f64,
+    pub load_torque: f64,
+    pub ambient_temperature: f64,
+    pub coolant_temperature: f64,
+    pub injector_deviation: [f64; CYLINDERS],
+    pub tdc_offset: [f64; CYLINDERS],
+    pub thermocouple_fault: [i32; CYLINDERS],
+    pub cyclic_variation: f64,
+}
+
+/// Fixed properties of this engine build.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+pub struct Build {
+    pub rod_ratio: f64,
+    pub inertia: f64,
+}
+
+/// Per-cylinder results of the last completed cycle.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+pub struct CycleResults {
+    pub imep: [f64; CYLINDERS],
+    pub p_max: [f64; CYLINDERS],
+    pub fuel_mass: [f64; CYLINDERS],
+    pub exhaust_gas_temperature: [f64; CYLINDERS],
+}
+
+/// Running sums of one cylinder's current cycle (energy bookkeeping and results).
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
+pub struct CycleSums {
+    pub work: f64,
+    pub wall_heat: f64,
+    pub fuel_energy: f64,
+    pub enthalpy_in: f64,
+    pub enthalpy_out: f64,
+    pub mass_in: f64,
+    pub mass_out: f64,
+    pub fuel_injected: f64,
+    pub p_max: f64,
+    pub exhaust_mass: f64,
+    pub exhaust_mass_temperature: f64,
+    pub energy_at_start: f64,
+    pub mass_at_start: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Plant {
+    pub build: Build,
+    // cylinders, struct of arrays
+    pub mass: [f64; CYLINDERS],
+    pub energy: [f64; CYLINDERS],
+    pub burned: [f64; CYLINDERS],
+    pub pressure: [f64; CYLINDERS],
+    pub combustion: [CombustionState; CYLINDERS],
+    pub closing: [ClosingState; CYLINDERS],
+    /// remaining needle-open time of pilot, main and post injection, s
+    pub injection_remaining: [[f64; CYLINDERS]; 3],
+    pub fuel_factor: [f64; CYLINDERS],
+    pub charge_factor: [f64; CYLINDERS],
+    pub previous_local_angle: [f64; CYLINDERS],
+    pub previous_timing_angle: [f64; CYLINDERS],
+    pub sums: [CycleSums; CYLINDERS],
+    /// sums of the last completed cycle, kept for the energy-balance check
+    pub last_sums: [CycleSums; CYLINDERS],
+    pub results: CycleResults,
+    pub probe_temperature: [f64; CYLINDERS],
+    pub thermocouple_reading: [f64; CYLINDERS],
+    // air and exhaust path
+    pub receiver: Plenum,
+    pub manifolds: [Plenum; 2],
+    pub turbochargers: [Turbocharger; 2],
+    pub boost_temperature: f64,
+    pub compressor_flow: [f64; 2],
+    pub rail: Rail,
+    // crankshaft
+    pub crank_angle: f64,
+    pub speed: f64,
+    pub time: f64,
+    tick_times: Vec<f64>,
+    ticks: u64,
+    pub mean_speed: f64,
+    torque_sum: f64,
+    torque_angle: f64,
+    pub brake_torque: f64,
+    pub random: MarsagliaPolar,
+}
+
+/// Global crank angle of each cylinder's firing TDC: its place in the firing order × 36°.
+fn firing_phase(cylinder: usize) -> f64 {
+    firing_position(cylinder) as f64 * CYCLE / CYLINDERS as f64
+}
+
+fn bank(cylinder: usize) -> usize {
+    cylinder / 10
+}
+
+impl Plant {
+    /// A plant at rest (`speed` = 0: ambient everywhere) or warm and running at `speed`.
+    pub fn new(build: Build, speed: f64, ambient_temperature: f64, seed: i32) -> Self {
+        let running = speed > 0.0;
+        let (p_receiver, t_receiver) = if running { (2.6e5, 320.0) } else { (AMBIENT_PRESSURE, ambient_temperature) };
+        let (p_exhaust, t_exhaust) = if running { (2.3e5, 800.0) } else { (AMBIENT_PRESSURE, ambient_temperature) };
+        let receiver = Plenum::new(RECEIVER_VOLUME, p_receiver, t_receiver, 0.0);
+        let manifold = Plenum::new(MANIFOLD_VOLUME, p_exhaust, t_exhaust, if running { 0.5 } else { 0.0 });
+        let mut plant = Plant {
+            build,
+            mass: [0.0; CYLINDERS],
+            energy: [0.0; CYLINDERS],
+            burned: [0.0; CYLINDERS],
+            pressure: [p_receiver; CYLINDERS],
+            combustion: [CombustionState::default(); CYLINDERS],
+            closing: [ClosingState { pressure: p_receiver, temperature: t_receiver, volume: DISPLACEMENT }; CYLINDERS],
+            injection_remaining: [[0.0; CYLINDERS]; 3],
+            fuel_factor: [1.0; CYLINDERS],
+            charge_factor: [1.0; CYLINDERS],
+            previous_local_angle: [0.0; CYLINDERS],
+            previous_timing_angle: [0.0; CYLINDERS],
+            sums: [CycleSums::default(); CYLINDERS],
+            last_sums: [CycleSums::default(); CYLINDERS],
+            results: CycleResults {
+                imep: [0.0; CYLINDERS],
+                p_max: [p_receiver; CYLINDERS],
+                fuel_mass: [0.0; CYLINDERS],
+                exhaust_gas_temperature: [if running { 700.0 } else { ambient_temperature }; CYLINDERS],
+            },
+            probe_temperature: [if running { 700.0 } else { ambient_temperature }; CYLINDERS],
+            thermocouple_reading: [if running { 700.0 } else { ambient_temperature }; CYLINDERS],
+            receiver,
+            manifolds: [manifold; 2],
+            turbochargers: [Turbocharger { speed: if running { 2600.0 } else { 0.0 } }; 2],
+            boost_temperature: t_receiver,
+            compressor_flow: [0.0; 2],
+            rail: Rail { pressure: if running { 1500e5 } else { AMBIENT_PRESSURE } },
+            crank_angle: 0.0,
+            speed,
+            time: 0.0,
+            tick_times: vec![f64::NAN; TICKS],
+            ticks: 0,
+            mean_speed: speed,
+            torque_sum: 0.0,
+            torque_angle: 0.0,
+            brake_torque: 0.0,
+            random: MarsagliaPolar::new(seed),
+        };
+        for k in 0..CYLINDERS {
+            let theta = geometry::wrap_cycle(-firing_phase(k));
+            let g = geometry::kinematics(theta, build.rod_ratio);
+            // charge at the receiver state; the first cycle settles the rest
+            let x = if running { 0.05 } else { 0.0 };
+            plant.mass[k] = p_receiver * g.volume / (GAS_CONSTANT * t_receiver);
+            plant.energy[k] = plant.mass[k] * gas::internal_energy(t_receiver, x);
+            plant.burned[k] = plant.mass[k] * x;
+            plant.previous_local_angle[k] = theta;
+            plant.previous_timing_angle[k] = timing_angle(0.0, k);
+            plant.sums[k].energy_at_start = plant.energy[k];
+            plant.sums[k].mass_at_start = plant.mass[k];
+        }
+        plant
+    }
+
+    /// The time step for the current speed.
+    pub fn step_size(&self) -> f64 {
+        (MAX_STEP_ANGLE / self.speed.max(1e-9)).min(MAX_STEP_TIME)
+    }
+
+    /// Advances the whole engine by `dt` seconds (one explicit Euler step).
+    pub fn advance(&mut self, dt: f64, c: &Commands) {
+        let omega = self.speed;
+        let mean_piston_speed = crankshaft::mean_piston_speed(omega);
+        let p_receiver = self.receiver.pressure();
+        let t_receiver = self.receiver.temperature();
+        let x_receiver = self.receiver.burned_fraction();
+        let g_receiver = gas::gamma(t_receiver, x_receiver);
+        let h_receiver = gas::enthalpy(t_receiver, x_receiver);
+        let manifold_state: [(f64, f64, f64, f64, f64); 2] = std::array::from_fn(|b| {
+            let m = &self.manifolds[b];
+            let t = m.temperature();
+            let x = m.burned_fraction();
+            (m.pressure(), t, x, gas::gamma(t, x), gas::enthalpy(t, x))
+        });
+        let mut intake_flow_total = 0.0;
+        let mut intake_enthalpy_total = 0.0;
+        let mut intake_burned_total = 0.0;
+        let mut exhaust_flow = [0.0; 2];
+        let mut exhaust_enthalpy = [0.0; 2];
+        let mut exhaust_burned = [0.0; 2];
+        let mut injected_total = 0.0;
+        let mut indicated_torque = 0.0;
+        let mean_p_max = self.results.p_max.iter().sum::<f64>() / CYLINDERS as f64;
+
+        for k in 0..CYLINDERS {
+            let theta = geometry::wrap_cycle(self.crank_angle - firing_phase(k) - c.tdc_offset[k]);
+            let g = geometry::kinematics(theta, self.build.rod_ratio);
+            let m = self.mass[k];
+            let x = (self.burned[k] / m).clamp(0.0, 1.0);
+            let t = gas::temperature(self.energy[k] / m, x);
+            let p = m * GAS_CONSTANT * t / g.volume;
+            self.pressure[k] = p;
+
+            // cycle boundary at inlet closing: results of the finished cycle, new variation draws
+            if self.previous_local_angle[k] < gas_exchange::INTAKE_CLOSES && theta >= gas_exchange::INTAKE_CLOSES {
+                self.finish_cycle(k, p, t, g.volume, c.cyclic_variation);
+            }
+            self.previous_local_angle[k] = theta;
+
+            // injections, timed by the ECU's TDC reference (nominal phase, without the offset)
+            let timing = timing_angle(self.crank_angle, k);
+            let previous_timing = self.previous_timing_angle[k];
+            for i in 0..3 {
+                let start = -c.soi[i][k];
+                if previous_timing < start && timing >= start && timing - previous_timing < PI {
+                    self.injection_remaining[i][k] = (c.duration[i][k] - fuel_system::DEAD_TIME).max(0.0);
+                }
+            }
+            self.previous_timing_angle[k] = timing;
+            let mut injected = 0.0;
+            let mut spray_velocity = 0.0;
+            let delivery = (1.0 + c.injector_deviation[k]).max(0.0) * self.fuel_factor[k];
+            if self.injection_remaining.iter().any(|r| r[k] > 0.0) {
+                let flow = fuel_system::injector_flow(self.rail.pressure, p);
+                spray_velocity = fuel_system::spray_velocity(flow);
+                for i in 0..3 {
+                    let open = self.injection_remaining[i][k].min(dt);
+                    self.injection_remaining[i][k] -= open;
+                    injected += flow * delivery * open;
+                }
+                // the rail loses the nominal injector flow whatever the nozzle delivers to the
+                // cylinder: a dead injector here is a blocked nozzle with a working control valve
+                injected_total += injected;
+            }
+
+            let oxygen = (1.0 - x).max(0.0);
+            let fuel_burned = combustion::burn(
+                &mut self.combustion[k],
+                &combustion::CALIBRATION,
+                dt,
+                injected,
+                spray_velocity,
+                p,
+                t,
+                g.volume,
+                m,
+                oxygen,
+                mean_piston_speed,
+            );
+            self.sums[k].fuel_injected += injected;
+
+            let closed = gas_exchange::valves_closed(theta);
+            let wall_heat = heat_transfer::wall_heat_flow(p, t, &g, mean_piston_speed.max(1.0), closed, self.combustion[k].ignited, &self.closing[k]) * dt;
+            let dv = g.dvolume * omega * dt;
+            let work = p * dv;
+            let mut dm = fuel_burned;
+            let mut de = fuel_burned * LOWER_HEATING_VALUE - work - wall_heat;
+            let mut db = fuel_burned * (1.0 + STOICHIOMETRIC_AIR_FUEL);
+            let sums = &mut self.sums[k];
+            sums.work += work;
+            sums.wall_heat += wall_heat;
+            sums.fuel_energy += fuel_burned * LOWER_HEATING_VALUE;
+            sums.p_max = sums.p_max.max(p);
+            sums.mass_in += fuel_burned;
+
+            if !closed {
+                let gamma = gas::gamma(t, x);
+                let h = gas::enthalpy(t, x);
+                let intake_area = gas_exchange::intake_area(theta) * self.charge_factor[k];
+                if intake_area > 0.0 {
+                    let flow = gas_exchange::signed_flow(intake_area, p_receiver, t_receiver, g_receiver, p, t, gamma) * dt;
+                    let (h_flow, x_flow) = if flow > 0.0 { (h_receiver, x_receiver) } else { (h, x) };
+                    dm += flow;
+                    de += flow * h_flow;
+                    db += flow * x_flow;
+                    intake_flow_total += flow;
+                    intake_enthalpy_total += flow * h_flow;
+                    intake_burned_total += flow * x_flow;
+                    if flow > 0.0 {
+                        sums.enthalpy_in += flow * h_flow;
+                        sums.mass_in += flow;
+                    } else {
+                        sums.enthalpy_out -= flow * h_flow;
+                        sums.mass_out -= flow;
+                    }
+                }
+                let exhaust_area = gas_exchange::exhaust_area(theta);
+                if exhaust_area > 0.0 {
+                    let b = bank(k);
+                    let (pm, tm, xm, gm, hm) = manifold_state[b];
+                    let flow = gas_exchange::signed_flow(exhaust_area, p, t, gamma, pm, tm, gm) * dt;
+                    let (h_flow, x_flow) = if flow > 0.0 { (h, x) } else { (hm, xm) };
+                    dm -= flow;
+                    de -= flow * h_flow;
+                    db -= flow * x_flow;
+                    exhaust_flow[b] += flow;
+                    exhaust_enthalpy[b] += flow * h_flow;
+                    exhaust_burned[b] += flow * x_flow;
+                    if flow > 0.0 {
+                        sums.enthalpy_out += flow * h_flow;
+                        sums.mass_out += flow;
+                        sums.exhaust_mass += flow;
+                        sums.exhaust_mass_temperature += flow * t;
+                    } else {
+                        sums.enthalpy_in -= flow * h_flow;
+                        sums.mass_in -= flow;
+                    }
+                }
+            }
+            self.mass[k] = (m + dm).max(1e-7);
+            self.energy[k] += de;
+            self.burned[k] = (self.burned[k] + db).clamp(0.0, self.mass[k]);
+            indicated_torque += crankshaft::cylinder_torque(p, AMBIENT_PRESSURE, g.dvolume, g.dpiston, g.d2piston, omega);
+        }
+
+        // charge-air path: compressors → intercooler → receiver
+        let ambient = c.ambient_temperature;
+        let mut charge_flow = 0.0;
+        let mut compressor_outlet = 0.0;
+        let mut compressor_power = [0.0; 2];
+        for b in 0..2 {
+            let point = turbocharger::compressor(self.turbochargers[b].speed, AMBIENT_PRESSURE, ambient, p_receiver);
+            self.compressor_flow[b] = point.mass_flow;
+            compressor_power[b] = point.power;
+            charge_flow += point.mass_flow;
+            compressor_outlet += point.mass_flow * point.outlet_temperature;
+        }
+        let compressor_temperature = if charge_flow > 1e-9 { compressor_outlet / charge_flow } else { ambient };
+        let (cooled, _) = intercooler::cool(compressor_temperature, charge_flow, c.coolant_temperature);
+        self.boost_temperature = if charge_flow > 1e-6 { cooled } else { t_receiver };
+        self.receiver.exchange(charge_flow * dt, gas::enthalpy(self.boost_temperature, 0.0), 0.0);
+        self.receiver.exchange(
+            -intake_flow_total,
+            if intake_flow_total != 0.0 { intake_enthalpy_total / intake_flow_total } else { h_receiver },
+            if intake_flow_total != 0.0 { intake_burned_total / intake_flow_total } else { x_receiver },
+        );
+
+        // exhaust path: cylinders → manifolds → turbines
+        for b in 0..2 {
+            let (pm, tm, xm, gm, hm) = manifold_state[b];
+            if exhaust_flow[b] != 0.0 {
+                self.manifolds[b].exchange(exhaust_flow[b], exhaust_enthalpy[b] / exhaust_flow[b], exhaust_burned[b] / exhaust_flow[b]);
+            }
+            let turbine_flow = gas_exchange::orifice_flow(turbocharger::TURBINE_AREA, pm, tm, TURBINE_BACK_PRESSURE, gm)
+                * (pm > TURBINE_BACK_PRESSURE) as i32 as f64;
+            // the waste gate bypasses the turbine once boost exceeds its set point
+            let gate = turbocharger::WASTE_GATE_AREA
+                * ((p_receiver - turbocharger::WASTE_GATE_OPENS) / turbocharger::WASTE_GATE_SPAN).clamp(0.0, 1.0);
+            let bypass = if gate > 0.0 { gas_exchange::orifice_flow(gate, pm, tm, TURBINE_BACK_PRESSURE, gm) } else { 0.0 };
+            self.manifolds[b].exchange(-(turbine_flow + bypass) * dt, hm, xm);
+            let turbine_power = turbocharger::turbine_power(self.turbochargers[b].speed, turbine_flow, pm, tm, TURBINE_BACK_PRESSURE);
+            self.turbochargers[b].advance(dt, turbine_power, compressor_power[b]);
+        }
+
+        // common rail
+        let pump = fuel_system::pump_flow(c.rail_pump_command, omega, RATED_SPEED);
+        self.rail.advance(dt, pump, injected_total / dt);
+
+        // crankshaft
+        let friction = crankshaft::friction_torque(omega, mean_p_max);
+        let starter = crankshaft::starter_torque(c.starter_on, omega);
+        let inertia = self.build.inertia;
+        let acceleration = (indicated_torque - friction - c.load_torque + starter) / inertia;
+        self.speed = (omega + acceleration * dt).max(0.0);
+        let dtheta = omega * dt;
+        self.torque_sum += (indicated_torque - friction) * dtheta;
+        self.torque_angle += dtheta;
+        let before = self.crank_angle;
+        self.crank_angle = geometry::wrap_cycle(self.crank_angle + dtheta);
+        self.time += dt;
+        if self.crank_angle < before {
+            // a full cycle of the crank: brake torque as its cycle mean
+            self.brake_torque = self.torque_sum / self.torque_angle.max(1e-12);
+            self.torque_sum = 0.0;
+            self.torque_angle = 0.0;
+        }
+        self.update_mean_speed(before, dtheta);
+        for k in 0..CYLINDERS {
+            let gas_temperature = self.results.exhaust_gas_temperature[k];
+            let last = self.thermocouple_reading[k];
+            self.thermocouple_reading[k] =
+                thermocouple::reading(&mut self.probe_temperature[k], last, gas_temperature, c.thermocouple_fault[k], dt);
+        }
+    }
+
+    /// Mean speed over the last 720 deg CA from the times of 6-degree ticks.
+    fn update_mean_speed(&mut self, before: f64, dtheta: f64) {
+        let tick = CYCLE / TICKS as f64;
+        let first = (before / tick).floor();
+        let crossed = ((before + dtheta) / tick).floor() - first;
+        for _ in 0..crossed as usize {
+            let slot = (self.ticks % TICKS as u64) as usize;
+            let one_cycle_ago = self.tick_times[slot];
+            self.tick_times[slot] = self.time;
+            self.ticks += 1;
+            if one_cycle_ago.is_finite() && self.time > one_cycle_ago {
+                self.mean_speed = CYCLE / (self.time - one_cycle_ago);
+            }
+        }
+        if self.ticks < TICKS as u64 || self.speed < 1.0 {
+            // not yet a whole cycle of ticks, or stopping: the instantaneous speed is the best
+            self.mean_speed = self.speed;
+        }
+    }
+
+    /// Closes cylinder k's cycle at inlet closing.
+    fn finish_cycle(&mut self, k: usize, p: f64, t: f64, volume: f64, cyclic_variation: f64) {
+        let s = self.sums[k];
+        self.results.imep[k] = s.work / DISPLACEMENT;
+        self.results.p_max[k] = s.p_max;
+        self.results.fuel_mass[k] = s.fuel_injected;
+        if s.exhaust_mass > 0.0 {
+            self.results.exhaust_gas_temperature[k] = s.exhaust_mass_temperature / s.exhaust_mass;
+        }
+        self.last_sums[k] = s;
+        self.sums[k] = CycleSums { energy_at_start: self.energy[k], mass_at_start: self.mass[k], ..CycleSums::default() };
+        self.closing[k] = ClosingState { pressure: p, temperature: t, volume };
+        self.combustion[k] = CombustionState::default();
+        // fuel not burned by now leaves with the exhaust unburned
+        self.fuel_factor[k] = (1.0 + cyclic_variation * self.random.next()).max(0.0);
+        self.charge_factor[k] = (1.0 + 0.5 * cyclic_variation * self.random.next()).max(0.0);
+    }
+
+    pub fn mean_peak_pressure(&self) -> f64 {
+        self.results.p_max.iter().sum::<f64>() / CYLINDERS as f64
+    }
+}
+
+/// Cylinder k's crank angle from its nominal firing TDC, in [−2π, 2π): negative before TDC.
+#[inline]
+fn timing_angle(crank_angle: f64, k: usize) -> f64 {
+    geometry::wrap_cycle(crank_angle - firing_phase(k) + 2.0 * PI) - 2.0 * PI
+}
