@@ -55,9 +55,7 @@ pub fn wall_heat_flow(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use serde::{Deserialize, Serialize};
-
-use crate::geometry::kinematics;
+    use crate::geometry::kinematics;
 
     #[test]
     fn woschni_coefficient_has_the_right_magnitude() {
