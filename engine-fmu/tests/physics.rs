@@ -156,3 +156,30 @@ fn the_same_seed_gives_the_same_run_and_another_seed_another() {
     assert_ne!(run_with(5), run_with(6));
     let _ = DISPLACEMENT;
 }
+
+#[test]
+fn a_tdc_offset_shifts_the_pressure_trace_by_that_angle() {
+    // crank angle of cylinder A1's motored pressure peak, with and without a 3° TDC error
+    let peak_angle = |offset: f64| {
+        let (mut plant, mut c) = driven(0.0);
+        c.tdc_offset[0] = offset;
+        run(&mut plant, &c, 0.3);
+        let (mut best, mut at) = (0.0, 0.0);
+        let mut t = 0.0;
+        while t < 0.08 {
+            let dt = plant.step_size();
+            plant.advance(dt, &c);
+            t += dt;
+            // unwrap around A1's TDC (global angle 0 = 4π)
+            let angle = if plant.crank_angle > 2.0 * std::f64::consts::PI { plant.crank_angle - 4.0 * std::f64::consts::PI } else { plant.crank_angle };
+            if plant.pressure[0] > best {
+                best = plant.pressure[0];
+                at = angle;
+            }
+        }
+        at
+    };
+    let shift = peak_angle(3.0 * DEG) - peak_angle(0.0);
+    // resolution: one integration step of 0.5° CA
+    assert!((shift - 3.0 * DEG).abs() <= 0.6 * DEG, "peak moved by {} deg", shift / DEG);
+}
