@@ -114,6 +114,9 @@ impl Model for EngineModel {
     }
 
     fn validate(&self) -> Result<(), String> {
-        Ok(())
+        match &self.plant {
+            Some(plant) if !plant.is_consistent() => Err("the restored engine state is malformed".into()),
+            _ => Ok(()),
+        }
     }
 }

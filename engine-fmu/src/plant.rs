@@ -263,8 +263,7 @@ impl Plant {
                     self.injection_remaining[i][k] -= open;
                     injected += flow * delivery * open;
                 }
-                // the rail loses the nominal injector flow whatever the nozzle delivers to the
-                // cylinder: a dead injector here is a blocked nozzle with a working control valve
+                // the rail loses what the injectors deliver (a dead injector draws nothing)
                 injected_total += injected;
             }
 
@@ -454,6 +453,11 @@ impl Plant {
         // fuel not burned by now leaves with the exhaust unburned
         self.fuel_factor[k] = (1.0 + cyclic_variation * self.random.next()).max(0.0);
         self.charge_factor[k] = (1.0 + 0.5 * cyclic_variation * self.random.next()).max(0.0);
+    }
+
+    /// Whether a restored plant has the shape this code expects.
+    pub fn is_consistent(&self) -> bool {
+        self.tick_times.len() == TICKS
     }
 
     pub fn mean_peak_pressure(&self) -> f64 {
