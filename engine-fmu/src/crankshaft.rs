@@ -13,7 +13,7 @@ const FRICTION_D: f64 = 0.002e5;
 /// Starter: stall torque at the crank, N m, and the speed where it stops helping, rad/s.
 const STARTER_STALL_TORQUE: f64 = 9000.0;
 const STARTER_FREE_SPEED: f64 = 32.0;
-pub const CYLINDERS: usize = 20;
+use signals::cylinders::CYLINDERS;
 
 /// Torque of one cylinder's gas force and oscillating mass, N m.
 #[inline]

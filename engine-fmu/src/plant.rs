@@ -449,8 +449,9 @@ impl Plant {
         self.last_sums[k] = s;
         self.sums[k] = CycleSums { energy_at_start: self.energy[k], mass_at_start: self.mass[k], ..CycleSums::default() };
         self.closing[k] = ClosingState { pressure: p, temperature: t, volume };
+        // fuel not burned by inlet closing is dropped with the old combustion state (it left
+        // unburned); the energy balance counts burned fuel only
         self.combustion[k] = CombustionState::default();
-        // fuel not burned by now leaves with the exhaust unburned
         self.fuel_factor[k] = (1.0 + cyclic_variation * self.random.next()).max(0.0);
         self.charge_factor[k] = (1.0 + 0.5 * cyclic_variation * self.random.next()).max(0.0);
     }
