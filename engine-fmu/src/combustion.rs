@@ -31,9 +31,9 @@ pub struct McmConstants {
 pub const CALIBRATION: McmConstants = McmConstants {
     premixed: 2.0e11,
     activation_temperature: 2000.0,
-    diffusion: 4.0,
+    diffusion: 7.0,
     turbulence_production: 0.2,
-    turbulence_decay: 1.2e-3,
+    turbulence_decay: 2.5e-3,
 };
 
 /// Wolfer ignition delay, s: τ = 0.44 ms · p[bar]^-1.19 · exp(4650 / T).
@@ -102,7 +102,7 @@ pub fn burn(
     let premixed_rate = c.premixed * (-c.activation_temperature / temperature).exp() * t * t;
     let premixed = state.premixed_fuel * (premixed_rate * dt).min(1.0);
     // equation 3: diffusion, mixing rate sqrt(k) / V^(1/3), limited by the oxygen left (F_egr)
-    let k = state.turbulence + 0.5 * mean_piston_speed * mean_piston_speed;
+    let k = state.turbulence + 1.5 * mean_piston_speed * mean_piston_speed;
     let diffusion_rate = c.diffusion * oxygen_availability * k.sqrt() / volume.cbrt();
     let diffusion = state.diffusion_fuel * (diffusion_rate * dt).min(1.0);
     state.premixed_fuel -= premixed;

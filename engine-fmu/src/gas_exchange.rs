@@ -8,9 +8,9 @@ use crate::gas;
 const DEG: f64 = std::f64::consts::PI / 180.0;
 
 /// Valve timing in the cylinder's own angle (0 = firing TDC, 2π = gas-exchange TDC).
-pub const EXHAUST_OPENS: f64 = 130.0 * DEG;
-pub const EXHAUST_CLOSES: f64 = 390.0 * DEG;
-pub const INTAKE_OPENS: f64 = 330.0 * DEG;
+pub const EXHAUST_OPENS: f64 = 140.0 * DEG;
+pub const EXHAUST_CLOSES: f64 = 400.0 * DEG;
+pub const INTAKE_OPENS: f64 = 320.0 * DEG;
 pub const INTAKE_CLOSES: f64 = 575.0 * DEG;
 
 /// Two valves each: diameter, maximum lift, flow coefficient.

@@ -8,6 +8,7 @@ pub mod gas;
 pub mod heat_transfer;
 pub mod combustion;
 pub mod gas_exchange;
+pub mod exhaust_port;
 pub mod turbocharger;
 pub mod intercooler;
 pub mod fuel_system;

@@ -10,6 +10,7 @@ use crate::crankshaft;
 use crate::cyclic_variation::MarsagliaPolar;
 use crate::fuel_system::{self, Rail};
 use crate::gas::{self, GAS_CONSTANT};
+use crate::exhaust_port;
 use crate::gas_exchange::{self, Plenum};
 use crate::geometry::{self, DISPLACEMENT};
 use crate::heat_transfer::{self, ClosingState};
@@ -72,6 +73,8 @@ pub struct CycleSums {
     pub fuel_energy: f64,
     pub enthalpy_in: f64,
     pub enthalpy_out: f64,
+    /// heat lost by the outflowing gas in the exhaust ports (outside the cylinder's balance)
+    pub port_heat: f64,
     pub mass_in: f64,
     pub mass_out: f64,
     pub fuel_injected: f64,
@@ -102,6 +105,10 @@ pub struct Plant {
     /// sums of the last completed cycle, kept for the energy-balance check
     pub last_sums: [CycleSums; CYLINDERS],
     pub results: CycleResults,
+    /// cycle-mean wall heat flow over its rated value, lagged by the walls' thermal inertia
+    pub wall_heat_load: [f64; CYLINDERS],
+    /// time of each cylinder's last inlet closing, s
+    pub cycle_start_time: [f64; CYLINDERS],
     pub probe_temperature: [f64; CYLINDERS],
     pub thermocouple_reading: [f64; CYLINDERS],
     // air and exhaust path
@@ -162,6 +169,8 @@ impl Plant {
                 fuel_mass: [0.0; CYLINDERS],
                 exhaust_gas_temperature: [if running { 700.0 } else { ambient_temperature }; CYLINDERS],
             },
+            wall_heat_load: [if running { 0.7 } else { 0.0 }; CYLINDERS],
+            cycle_start_time: [f64::NAN; CYLINDERS],
             probe_temperature: [if running { 700.0 } else { ambient_temperature }; CYLINDERS],
             thermocouple_reading: [if running { 700.0 } else { ambient_temperature }; CYLINDERS],
             receiver,
@@ -284,7 +293,16 @@ impl Plant {
             self.sums[k].fuel_injected += injected;
 
             let closed = gas_exchange::valves_closed(theta);
-            let wall_heat = heat_transfer::wall_heat_flow(p, t, &g, mean_piston_speed.max(1.0), closed, self.combustion[k].ignited, &self.closing[k]) * dt;
+            let wall_heat = heat_transfer::wall_heat_flow(
+                p,
+                t,
+                &g,
+                mean_piston_speed.max(1.0),
+                closed,
+                self.combustion[k].ignited,
+                &self.closing[k],
+                &heat_transfer::wall_temperatures(self.wall_heat_load[k]),
+            ) * dt;
             let dv = g.dvolume * omega * dt;
             let work = p * dv;
             let mut dm = fuel_burned;
@@ -328,14 +346,19 @@ impl Plant {
                     de -= flow * h_flow;
                     db -= flow * x_flow;
                     exhaust_flow[b] += flow;
-                    exhaust_enthalpy[b] += flow * h_flow;
                     exhaust_burned[b] += flow * x_flow;
                     if flow > 0.0 {
+                        // the gas reaches the manifold (and the thermocouple) after the cooled ports
+                        let port_outlet = exhaust_port::outlet_temperature(t, flow / dt);
+                        let port_heat = exhaust_port::heat_loss(flow, t, port_outlet, x);
+                        exhaust_enthalpy[b] += flow * h_flow - port_heat;
                         sums.enthalpy_out += flow * h_flow;
+                        sums.port_heat += port_heat;
                         sums.mass_out += flow;
                         sums.exhaust_mass += flow;
-                        sums.exhaust_mass_temperature += flow * t;
+                        sums.exhaust_mass_temperature += flow * port_outlet;
                     } else {
+                        exhaust_enthalpy[b] += flow * h_flow;
                         sums.enthalpy_in -= flow * h_flow;
                         sums.mass_in -= flow;
                     }
@@ -446,6 +469,11 @@ impl Plant {
         if s.exhaust_mass > 0.0 {
             self.results.exhaust_gas_temperature[k] = s.exhaust_mass_temperature / s.exhaust_mass;
         }
+        let cycle_time = self.time - self.cycle_start_time[k];
+        if cycle_time.is_finite() {
+            self.wall_heat_load[k] = heat_transfer::next_heat_load(self.wall_heat_load[k], s.wall_heat, cycle_time);
+        }
+        self.cycle_start_time[k] = self.time;
         self.last_sums[k] = s;
         self.sums[k] = CycleSums { energy_at_start: self.energy[k], mass_at_start: self.mass[k], ..CycleSums::default() };
         self.closing[k] = ClosingState { pressure: p, temperature: t, volume };
