@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{e319acba-a2e4-61bf-69f6-12725ecb16d4}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{7f705529-d4dc-e55e-921a-56d74a03242d}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -41,6 +41,13 @@
     <Unit name="m">
       <BaseUnit m="1"/>
       <DisplayUnit name="mm" factor="1000.0"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+      <DisplayUnit name="mg" factor="1000000.0"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -732,6 +739,147 @@
     </ScalarVariable>
     <ScalarVariable name="connecting_rod_ratio" valueReference="226" description="Crank radius over connecting-rod length, for IMEP from cylinder pressure" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0.15" max="0.4" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_start_speed" valueReference="227" description="Cranking speed at which injection begins" causality="parameter" variability="tunable">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="100.0" start="15.707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="starter_release_speed" valueReference="228" description="Speed above which the starter is disengaged during the start" causality="parameter" variability="tunable">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="100.0" start="29.321531433504735"/>
+    </ScalarVariable>
+    <ScalarVariable name="idle_speed" valueReference="229" description="Idle speed; reaching it ends the start" causality="parameter" variability="tunable">
+      <Real unit="rad/s" displayUnit="rpm" min="10.0" max="150.0" start="62.83185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="idle_hold_time" valueReference="230" description="Time the engine is held at idle after a start before it follows speed_setpoint" causality="parameter" variability="tunable">
+      <Real unit="s" displayUnit="ms" min="0.0" max="3600.0" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_ramp_rate" valueReference="231" description="Largest rate of change of the governor&apos;s speed reference" causality="parameter" variability="tunable">
+      <Real unit="rad/s2" min="0.1" max="1000.0" start="10.471975511965976"/>
+    </ScalarVariable>
+    <ScalarVariable name="start_fuel" valueReference="232" description="Fuel per cylinder and cycle while starting" causality="parameter" variability="tunable">
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0015" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="governor_gain" valueReference="233" description="Governor proportional gain: fuel per cylinder and cycle per unit of relative speed error" causality="parameter" variability="tunable">
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.1" start="0.004"/>
+    </ScalarVariable>
+    <ScalarVariable name="governor_integral_time" valueReference="234" description="Governor integral time" causality="parameter" variability="tunable">
+      <Real unit="s" displayUnit="ms" min="0.001" max="100.0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="governor_derivative_time" valueReference="235" description="Governor derivative time (on the measured speed)" causality="parameter" variability="tunable">
+      <Real unit="s" displayUnit="ms" min="0.0" max="10.0" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="smoke_lambda" valueReference="236" description="Smallest air excess ratio the boost-pressure smoke limiter allows" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="1.0" max="5.0" start="1.35"/>
+    </ScalarVariable>
+    <ScalarVariable name="volumetric_efficiency" valueReference="237" description="Volumetric efficiency the smoke limiter assumes for the trapped air from boost pressure and temperature" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.3" max="1.2" start="0.95"/>
+    </ScalarVariable>
+    <ScalarVariable name="full_load_speed[1]" valueReference="238" description="Torque curve: speed of breakpoint 1" causality="parameter" variability="tunable">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="250.0" start="62.83185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="full_load_speed[2]" valueReference="239" description="Torque curve: speed of breakpoint 2" causality="parameter" variability="tunable">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="250.0" start="104.71975511965977"/>
+    </ScalarVariable>
+    <ScalarVariable name="full_load_speed[3]" valueReference="240" description="Torque curve: speed of breakpoint 3" causality="parameter" variability="tunable">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="250.0" start="136.1356816555577"/>
+    </ScalarVariable>
+    <ScalarVariable name="full_load_speed[4]" valueReference="241" description="Torque curve: speed of breakpoint 4" causality="parameter" variability="tunable">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="250.0" start="157.07963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="full_load_speed[5]" valueReference="242" description="Torque curve: speed of breakpoint 5" causality="parameter" variability="tunable">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="250.0" start="188.49555921538757"/>
+    </ScalarVariable>
+    <ScalarVariable name="full_load_fuel[1]" valueReference="243" description="Torque curve: largest fuel per cylinder and cycle at breakpoint 1" causality="parameter" variability="tunable">
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0015" start="0.00045"/>
+    </ScalarVariable>
+    <ScalarVariable name="full_load_fuel[2]" valueReference="244" description="Torque curve: largest fuel per cylinder and cycle at breakpoint 2" causality="parameter" variability="tunable">
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0015" start="0.00075"/>
+    </ScalarVariable>
+    <ScalarVariable name="full_load_fuel[3]" valueReference="245" description="Torque curve: largest fuel per cylinder and cycle at breakpoint 3" causality="parameter" variability="tunable">
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0015" start="0.00088"/>
+    </ScalarVariable>
+    <ScalarVariable name="full_load_fuel[4]" valueReference="246" description="Torque curve: largest fuel per cylinder and cycle at breakpoint 4" causality="parameter" variability="tunable">
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0015" start="0.0009"/>
+    </ScalarVariable>
+    <ScalarVariable name="full_load_fuel[5]" valueReference="247" description="Torque curve: largest fuel per cylinder and cycle at breakpoint 5" causality="parameter" variability="tunable">
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0015" start="0.0008"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_fuel[1]" valueReference="248" description="Injection map: fuel per cylinder and cycle at breakpoint 1" causality="parameter" variability="tunable">
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0015" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_fuel[2]" valueReference="249" description="Injection map: fuel per cylinder and cycle at breakpoint 2" causality="parameter" variability="tunable">
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0015" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_fuel[3]" valueReference="250" description="Injection map: fuel per cylinder and cycle at breakpoint 3" causality="parameter" variability="tunable">
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0015" start="0.00022"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_fuel[4]" valueReference="251" description="Injection map: fuel per cylinder and cycle at breakpoint 4" causality="parameter" variability="tunable">
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0015" start="0.0004"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_fuel[5]" valueReference="252" description="Injection map: fuel per cylinder and cycle at breakpoint 5" causality="parameter" variability="tunable">
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0015" start="0.00059"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_fuel[6]" valueReference="253" description="Injection map: fuel per cylinder and cycle at breakpoint 6" causality="parameter" variability="tunable">
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0015" start="0.00079"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_main_soi[1]" valueReference="254" description="Injection map: main start of injection before TDC at breakpoint 1" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="0.06981317007977318"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_main_soi[2]" valueReference="255" description="Injection map: main start of injection before TDC at breakpoint 2" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="0.06981317007977318"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_main_soi[3]" valueReference="256" description="Injection map: main start of injection before TDC at breakpoint 3" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="0.05235987755982989"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_main_soi[4]" valueReference="257" description="Injection map: main start of injection before TDC at breakpoint 4" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="-0.03490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_main_soi[5]" valueReference="258" description="Injection map: main start of injection before TDC at breakpoint 5" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="-0.017453292519943295"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_main_soi[6]" valueReference="259" description="Injection map: main start of injection before TDC at breakpoint 6" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="-0.008726646259971648"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_rail_pressure[1]" valueReference="260" description="Injection map: rail pressure set point at breakpoint 1" causality="parameter" variability="tunable">
+      <Real unit="Pa" displayUnit="bar" min="10000000.0" max="250000000.0" start="80000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_rail_pressure[2]" valueReference="261" description="Injection map: rail pressure set point at breakpoint 2" causality="parameter" variability="tunable">
+      <Real unit="Pa" displayUnit="bar" min="10000000.0" max="250000000.0" start="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_rail_pressure[3]" valueReference="262" description="Injection map: rail pressure set point at breakpoint 3" causality="parameter" variability="tunable">
+      <Real unit="Pa" displayUnit="bar" min="10000000.0" max="250000000.0" start="140000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_rail_pressure[4]" valueReference="263" description="Injection map: rail pressure set point at breakpoint 4" causality="parameter" variability="tunable">
+      <Real unit="Pa" displayUnit="bar" min="10000000.0" max="250000000.0" start="150000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_rail_pressure[5]" valueReference="264" description="Injection map: rail pressure set point at breakpoint 5" causality="parameter" variability="tunable">
+      <Real unit="Pa" displayUnit="bar" min="10000000.0" max="250000000.0" start="190000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="map_rail_pressure[6]" valueReference="265" description="Injection map: rail pressure set point at breakpoint 6" causality="parameter" variability="tunable">
+      <Real unit="Pa" displayUnit="bar" min="10000000.0" max="250000000.0" start="230000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_fuel" valueReference="266" description="Pilot injection quantity per cylinder and cycle" causality="parameter" variability="tunable">
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0002" start="2.5e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="pilot_advance" valueReference="267" description="Crank angle from the pilot&apos;s start of injection to the main&apos;s" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="0.0" max="1.0471975511965976" start="0.24434609527920614"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_fuel" valueReference="268" description="Post injection quantity per cylinder and cycle" causality="parameter" variability="tunable">
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0002" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="post_delay" valueReference="269" description="Crank angle from the main&apos;s start of injection to the post&apos;s" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="0.0" max="1.5707963267948966" start="0.5235987755982988"/>
+    </ScalarVariable>
+    <ScalarVariable name="injector_nominal_flow" valueReference="270" description="Nominal injector characteristic: needle-open flow at 1000 bar across the nozzle (flow grows with its square root)" causality="parameter" variability="tunable">
+      <Real unit="kg/s" displayUnit="kg/h" min="0.01" max="2.0" start="0.1819"/>
+    </ScalarVariable>
+    <ScalarVariable name="injector_dead_time" valueReference="271" description="Nominal energizing time that lifts no needle" causality="parameter" variability="tunable">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.001" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail_gain" valueReference="272" description="Rail-pressure loop: pump command per unit of relative pressure error" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="100.0" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail_integral_time" valueReference="273" description="Rail-pressure loop integral time" causality="parameter" variability="tunable">
+      <Real unit="s" displayUnit="ms" min="0.001" max="100.0" start="0.3"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,8 +1,12 @@
-//! The cylinder uniformity controller FMU (model `CUC_Controller`).
+//! The cylinder uniformity controller FMU (model `CUC_Controller`), after the paper's Figure 12.
 //!
 //! The model struct holds the controller state; the FMI 2.0 layer around it comes from
-//! `fmi-export`.
+//! `fmi-export`. One module per controller function.
 
+pub mod table;
+pub mod governor;
+pub mod injection_map;
+pub mod rail_control;
 pub mod model;
 
 pub use model::ControllerModel;

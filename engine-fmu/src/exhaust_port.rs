@@ -5,10 +5,10 @@
 
 use crate::gas;
 
-/// Two ports per cylinder, each of this hydraulic diameter and length to the manifold flange, m.
+/// Two ports per cylinder, each of this hydraulic diameter and length to the cylinder-outlet thermocouple, m.
 const PORTS: f64 = 2.0;
 const PORT_DIAMETER: f64 = 0.045;
-const PORT_LENGTH: f64 = 0.20;
+const PORT_LENGTH: f64 = 0.25;
 /// Port wall temperature (water-cooled cylinder head), K.
 pub const PORT_WALL_TEMPERATURE: f64 = 420.0;
 const PRANDTL: f64 = 0.7;

@@ -3,6 +3,7 @@
 
 use std::sync::OnceLock;
 
+use crate::controller_parameters::{add_parameters, ParameterPorts};
 use crate::engine;
 use crate::interface::{Interface, InterfaceBuilder, ModelInfo, Port};
 use crate::signal::{Causality, Signal};
@@ -99,6 +100,7 @@ pub struct ControllerPorts {
     pub bore: Port,
     pub stroke: Port,
     pub connecting_rod_ratio: Port,
+    pub parameters: ParameterPorts,
 }
 
 pub const MODEL_INFO: ModelInfo = ModelInfo {
@@ -163,6 +165,7 @@ fn build() -> (Interface, ControllerPorts) {
         bore: b.add_fixed(BORE),
         stroke: b.add_fixed(STROKE),
         connecting_rod_ratio: b.add_fixed(CONNECTING_ROD_RATIO),
+        parameters: add_parameters(&mut b),
     };
     (b.build(), ports)
 }

@@ -13,6 +13,7 @@ pub mod interface;
 pub mod values;
 pub mod engine;
 pub mod controller;
+pub mod controller_parameters;
 
 pub use interface::{Interface, InterfaceBuilder, ModelInfo, Port, Variable};
 pub use signal::{Causality, Initial, Signal, Start, VarType, Variability};

@@ -52,7 +52,8 @@ pub struct Signal {
     pub name: &'static str,
     pub count: usize,
     pub var_type: VarType,
-    /// For per-cylinder signals `{cyl}` is replaced by the cylinder name.
+    /// For per-cylinder signals `{cyl}` is replaced by the cylinder name, for tables `{i}` by the
+    /// breakpoint number.
     pub description: &'static str,
     pub unit: Option<Unit>,
     pub start: Start,
@@ -110,6 +111,14 @@ impl Signal {
         self
     }
 
+    /// The same signal as a table of `values.len()` breakpoints `name[1]`..`name[n]` with these
+    /// start values; `{i}` in the description becomes the breakpoint number.
+    pub const fn table(mut self, values: &'static [f64]) -> Self {
+        self.count = values.len();
+        self.start = Start::Reals(values);
+        self
+    }
+
     /// The same signal with per-cylinder start values.
     pub const fn starts(mut self, values: &'static [f64]) -> Self {
         self.start = Start::Reals(values);
@@ -137,7 +146,7 @@ impl Signal {
         if self.count == 1 {
             self.description.to_string()
         } else {
-            self.description.replace("{cyl}", &crate::cylinders::cylinder_name(i))
+            self.description.replace("{cyl}", &crate::cylinders::cylinder_name(i)).replace("{i}", &(i + 1).to_string())
         }
     }
 

@@ -32,6 +32,7 @@ const fn display(name: &'static str, factor: f64, offset: f64) -> Option<Display
 
 //                                      kg  m   s  A  K mol cd rad
 pub const RADIAN: Unit = unit("rad", [0, 0, 0, 0, 0, 0, 0, 1], display("deg", 180.0 / std::f64::consts::PI, 0.0));
+pub const RADIAN_PER_SECOND_SQUARED: Unit = unit("rad/s2", [0, 0, -2, 0, 0, 0, 0, 1], None);
 pub const RADIAN_PER_SECOND: Unit =
     unit("rad/s", [0, 0, -1, 0, 0, 0, 0, 1], display("rpm", 30.0 / std::f64::consts::PI, 0.0));
 pub const PASCAL: Unit = unit("Pa", [1, -1, -2, 0, 0, 0, 0, 0], display("bar", 1e-5, 0.0));

@@ -1,0 +1,191 @@
+//! The CUC controller's parameters: thresholds, limits, gains and table values, each with its
+//! documented default (the calibration for the CHD622V20 plant at 1500 r/min).
+
+use crate::interface::{InterfaceBuilder, Port};
+use crate::signal::{Causality, Signal};
+use crate::units::*;
+
+const RPM: f64 = std::f64::consts::PI / 30.0;
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+// ---- start and speed governor ----------------------------------------------------------------
+
+pub const FUEL_START_SPEED: Signal =
+    Signal::real("fuel_start_speed", RADIAN_PER_SECOND, 150.0 * RPM, "Cranking speed at which injection begins")
+        .range(0.0, 100.0);
+pub const STARTER_RELEASE_SPEED: Signal = Signal::real(
+    "starter_release_speed",
+    RADIAN_PER_SECOND,
+    280.0 * RPM,
+    "Speed above which the starter is disengaged during the start",
+)
+.range(0.0, 100.0);
+pub const IDLE_SPEED: Signal =
+    Signal::real("idle_speed", RADIAN_PER_SECOND, 600.0 * RPM, "Idle speed; reaching it ends the start")
+        .range(10.0, 150.0);
+pub const IDLE_HOLD_TIME: Signal = Signal::real(
+    "idle_hold_time",
+    SECOND,
+    10.0,
+    "Time the engine is held at idle after a start before it follows speed_setpoint",
+)
+.range(0.0, 3600.0);
+pub const SPEED_RAMP_RATE: Signal = Signal::real(
+    "speed_ramp_rate",
+    RADIAN_PER_SECOND_SQUARED,
+    100.0 * RPM,
+    "Largest rate of change of the governor's speed reference",
+)
+.range(0.1, 1000.0);
+pub const START_FUEL: Signal =
+    Signal::real("start_fuel", KILOGRAM, 0.10e-3, "Fuel per cylinder and cycle while starting").range(0.0, 1.5e-3);
+pub const GOVERNOR_GAIN: Signal = Signal::real(
+    "governor_gain",
+    KILOGRAM,
+    4.0e-3,
+    "Governor proportional gain: fuel per cylinder and cycle per unit of relative speed error",
+)
+.range(0.0, 0.1);
+pub const GOVERNOR_INTEGRAL_TIME: Signal =
+    Signal::real("governor_integral_time", SECOND, 0.5, "Governor integral time").range(1e-3, 100.0);
+pub const GOVERNOR_DERIVATIVE_TIME: Signal =
+    Signal::real("governor_derivative_time", SECOND, 0.02, "Governor derivative time (on the measured speed)")
+        .range(0.0, 10.0);
+pub const SMOKE_LAMBDA: Signal = Signal::real(
+    "smoke_lambda",
+    ONE,
+    1.35,
+    "Smallest air excess ratio the boost-pressure smoke limiter allows",
+)
+.range(1.0, 5.0);
+pub const VOLUMETRIC_EFFICIENCY: Signal = Signal::real(
+    "volumetric_efficiency",
+    ONE,
+    0.95,
+    "Volumetric efficiency the smoke limiter assumes for the trapped air from boost pressure and temperature",
+)
+.range(0.3, 1.2);
+pub const FULL_LOAD_SPEED: Signal = Signal::real("full_load_speed", RADIAN_PER_SECOND, 0.0, "Torque curve: speed of breakpoint {i}")
+    .table(&[600.0 * RPM, 1000.0 * RPM, 1300.0 * RPM, 1500.0 * RPM, 1800.0 * RPM])
+    .range(0.0, 250.0);
+pub const FULL_LOAD_FUEL: Signal = Signal::real(
+    "full_load_fuel",
+    KILOGRAM,
+    0.0,
+    "Torque curve: largest fuel per cylinder and cycle at breakpoint {i}",
+)
+.table(&[0.45e-3, 0.75e-3, 0.88e-3, 0.90e-3, 0.80e-3])
+.range(0.0, 1.5e-3);
+
+// ---- base injection pulse spectrum ------------------------------------------------------------
+
+pub const MAP_FUEL: Signal = Signal::real("map_fuel", KILOGRAM, 0.0, "Injection map: fuel per cylinder and cycle at breakpoint {i}")
+    .table(&[0.0, 0.10e-3, 0.22e-3, 0.40e-3, 0.59e-3, 0.79e-3])
+    .range(0.0, 1.5e-3);
+pub const MAP_MAIN_SOI: Signal = Signal::real(
+    "map_main_soi",
+    RADIAN,
+    0.0,
+    "Injection map: main start of injection before TDC at breakpoint {i}",
+)
+.table(&[4.0 * DEG, 4.0 * DEG, 3.0 * DEG, -3.0 * DEG, -1.0 * DEG, 0.0 * DEG])
+.range(-30.0 * DEG, 40.0 * DEG);
+pub const MAP_RAIL_PRESSURE: Signal =
+    Signal::real("map_rail_pressure", PASCAL, 0.0, "Injection map: rail pressure set point at breakpoint {i}")
+        .table(&[800e5, 1000e5, 1400e5, 1500e5, 1900e5, 2300e5])
+        .range(100e5, 2500e5);
+pub const PILOT_FUEL: Signal =
+    Signal::real("pilot_fuel", KILOGRAM, 25.0e-6, "Pilot injection quantity per cylinder and cycle").range(0.0, 0.2e-3);
+pub const PILOT_ADVANCE: Signal = Signal::real(
+    "pilot_advance",
+    RADIAN,
+    14.0 * DEG,
+    "Crank angle from the pilot's start of injection to the main's",
+)
+.range(0.0, 60.0 * DEG);
+pub const POST_FUEL: Signal =
+    Signal::real("post_fuel", KILOGRAM, 0.0, "Post injection quantity per cylinder and cycle").range(0.0, 0.2e-3);
+pub const POST_DELAY: Signal = Signal::real(
+    "post_delay",
+    RADIAN,
+    30.0 * DEG,
+    "Crank angle from the main's start of injection to the post's",
+)
+.range(0.0, 90.0 * DEG);
+pub const INJECTOR_NOMINAL_FLOW: Signal = Signal::real(
+    "injector_nominal_flow",
+    KILOGRAM_PER_SECOND,
+    0.1819,
+    "Nominal injector characteristic: needle-open flow at 1000 bar across the nozzle (flow grows with its square root)",
+)
+.range(0.01, 2.0);
+pub const INJECTOR_DEAD_TIME: Signal =
+    Signal::real("injector_dead_time", SECOND, 0.1e-3, "Nominal energizing time that lifts no needle").range(0.0, 1e-3);
+
+// ---- rail-pressure control --------------------------------------------------------------------
+
+pub const RAIL_GAIN: Signal =
+    Signal::real("rail_gain", ONE, 2.0, "Rail-pressure loop: pump command per unit of relative pressure error")
+        .range(0.0, 100.0);
+pub const RAIL_INTEGRAL_TIME: Signal =
+    Signal::real("rail_integral_time", SECOND, 0.3, "Rail-pressure loop integral time").range(1e-3, 100.0);
+
+/// Ports of the parameters in the controller's values.
+#[derive(Debug, Clone, Copy)]
+pub struct ParameterPorts {
+    pub fuel_start_speed: Port,
+    pub starter_release_speed: Port,
+    pub idle_speed: Port,
+    pub idle_hold_time: Port,
+    pub speed_ramp_rate: Port,
+    pub start_fuel: Port,
+    pub governor_gain: Port,
+    pub governor_integral_time: Port,
+    pub governor_derivative_time: Port,
+    pub smoke_lambda: Port,
+    pub volumetric_efficiency: Port,
+    pub full_load_speed: Port,
+    pub full_load_fuel: Port,
+    pub map_fuel: Port,
+    pub map_main_soi: Port,
+    pub map_rail_pressure: Port,
+    pub pilot_fuel: Port,
+    pub pilot_advance: Port,
+    pub post_fuel: Port,
+    pub post_delay: Port,
+    pub injector_nominal_flow: Port,
+    pub injector_dead_time: Port,
+    pub rail_gain: Port,
+    pub rail_integral_time: Port,
+}
+
+/// Adds every parameter (all tunable) to the controller's interface.
+pub fn add_parameters(b: &mut InterfaceBuilder) -> ParameterPorts {
+    let mut add = |s: Signal| b.add(s, Causality::Parameter);
+    ParameterPorts {
+        fuel_start_speed: add(FUEL_START_SPEED),
+        starter_release_speed: add(STARTER_RELEASE_SPEED),
+        idle_speed: add(IDLE_SPEED),
+        idle_hold_time: add(IDLE_HOLD_TIME),
+        speed_ramp_rate: add(SPEED_RAMP_RATE),
+        start_fuel: add(START_FUEL),
+        governor_gain: add(GOVERNOR_GAIN),
+        governor_integral_time: add(GOVERNOR_INTEGRAL_TIME),
+        governor_derivative_time: add(GOVERNOR_DERIVATIVE_TIME),
+        smoke_lambda: add(SMOKE_LAMBDA),
+        volumetric_efficiency: add(VOLUMETRIC_EFFICIENCY),
+        full_load_speed: add(FULL_LOAD_SPEED),
+        full_load_fuel: add(FULL_LOAD_FUEL),
+        map_fuel: add(MAP_FUEL),
+        map_main_soi: add(MAP_MAIN_SOI),
+        map_rail_pressure: add(MAP_RAIL_PRESSURE),
+        pilot_fuel: add(PILOT_FUEL),
+        pilot_advance: add(PILOT_ADVANCE),
+        post_fuel: add(POST_FUEL),
+        post_delay: add(POST_DELAY),
+        injector_nominal_flow: add(INJECTOR_NOMINAL_FLOW),
+        injector_dead_time: add(INJECTOR_DEAD_TIME),
+        rail_gain: add(RAIL_GAIN),
+        rail_integral_time: add(RAIL_INTEGRAL_TIME),
+    }
+}
