@@ -11,6 +11,9 @@ const HEAD_AT_ZERO_FLOW: f64 = 1.1;
 const CHOKE_FLOW: f64 = 0.1;
 const PEAK_COMPRESSOR_EFFICIENCY: f64 = 0.80;
 const DESIGN_FLOW: f64 = 0.06;
+/// Effective flow area of the compressor passage when the intake side is below ambient (a
+/// slow or stopped wheel passes air like an orifice: cranking, idle), m².
+const PASSAGE_AREA: f64 = 0.015;
 /// Turbine: effective nozzle area, m², peak efficiency, best blade speed ratio, diameter.
 pub const TURBINE_AREA: f64 = 4.6e-3;
 /// Waste gate: opens from `WASTE_GATE_OPENS` boost pressure over `WASTE_GATE_SPAN` to `WASTE_GATE_AREA` m².
@@ -50,11 +53,18 @@ pub fn compressor(speed: f64, inlet_pressure: f64, inlet_temperature: f64, outle
     let psi = head / (tip_speed * tip_speed);
     let phi = if psi >= HEAD_AT_ZERO_FLOW { 0.0 } else { CHOKE_FLOW * (1.0 - psi / HEAD_AT_ZERO_FLOW).sqrt() };
     let density = inlet_pressure / (287.0 * inlet_temperature);
-    let mass_flow = phi * density * tip_speed * COMPRESSOR_DIAMETER * COMPRESSOR_DIAMETER;
+    let map_flow = phi * density * tip_speed * COMPRESSOR_DIAMETER * COMPRESSOR_DIAMETER;
+    // below ambient the engine draws air through the passage whatever the wheel does
+    let drawn = if outlet_pressure < inlet_pressure {
+        crate::gas_exchange::orifice_flow(PASSAGE_AREA, inlet_pressure, inlet_temperature, outlet_pressure, KAPPA_AIR)
+    } else {
+        0.0
+    };
+    let mass_flow = map_flow.max(drawn);
     let off_design = (phi - DESIGN_FLOW) / DESIGN_FLOW;
     let efficiency = (PEAK_COMPRESSOR_EFFICIENCY * (1.0 - 0.4 * off_design * off_design)).max(0.45);
     let rise = head / (CP_AIR * efficiency);
-    CompressorPoint { mass_flow, outlet_temperature: inlet_temperature + rise, power: mass_flow * CP_AIR * rise }
+    CompressorPoint { mass_flow, outlet_temperature: inlet_temperature + rise, power: map_flow * CP_AIR * rise }
 }
 
 /// Turbine power, W, for a gas flow through it at inlet state and outlet pressure.
@@ -92,5 +102,13 @@ mod tests {
         assert!((2.0..4.0).contains(&point.mass_flow), "{:?}", point);
         assert!(compressor(speed, 1.0e5, 298.0, 3.0e5).mass_flow > point.mass_flow);
         assert!(point.outlet_temperature > 450.0 && point.outlet_temperature < 520.0, "{:?}", point);
+    }
+
+    #[test]
+    fn a_stopped_compressor_lets_the_engine_draw_air() {
+        let stopped = compressor(0.0, 1.0e5, 298.0, 0.8e5);
+        // an orifice of 0.015 m² at a pressure ratio of 0.8: several kg/s, no work on the air
+        assert!((2.0..8.0).contains(&stopped.mass_flow), "{:?}", stopped);
+        assert!(compressor(0.0, 1.0e5, 298.0, 1.0e5).mass_flow < 0.01);
     }
 }

@@ -1,0 +1,76 @@
+"""The calibrated plant at 1500 r/min under the controller's base map and governor
+(`strategy` = 0), through fmpy on the packed FMUs: every figure inside the engine-class ranges
+of ../shared/reference/engine-class-data.md at 25, 50, 75 and 100 % of rated torque, and moving
+the right way with load."""
+
+import math
+
+import numpy as np
+import pytest
+
+from pair import RATED_TORQUE, RPM, Pair
+
+# load fraction: (BSFC g/kWh, p_max bar, cylinder-outlet T_ex degC, boost bar abs, lambda)
+RANGES = {
+    0.25: ((215, 250), (70, 110), (300, 380), (1.4, 2.2), (2.5, 4.0)),
+    0.50: ((200, 225), (100, 150), (360, 450), (2.0, 3.0), (2.0, 3.0)),
+    0.75: ((192, 215), (140, 190), (420, 500), (2.8, 3.8), (1.8, 2.4)),
+    1.00: ((192, 215), (170, 220), (460, 560), (3.8, 4.8), (1.7, 2.2)),
+}
+RAMP = 4.0
+SETTLE = 16.0
+AVERAGE = 4.0
+
+
+def operating_point(engine, controller, load):
+    pair = Pair(engine, controller, controller_values={"strategy": 0}, step=1e-3)
+    pair.load = lambda t: load * RATED_TORQUE * min(t / RAMP, 1.0)
+    try:
+        pair.run(SETTLE)
+        names = ["brake_power", "fuel_mass_flow", "air_mass_flow", "boost_pressure", "engine_speed"]
+        names += [f"p_max[{k}]" for k in range(1, 21)] + [f"T_ex_gas[{k}]" for k in range(1, 21)]
+        d = pair.run(AVERAGE, record=names, every=20)
+    finally:
+        pair.free()
+    power = d["brake_power"].mean()
+    fuel = d["fuel_mass_flow"].mean()
+    return {
+        "power": power,
+        "speed": d["engine_speed"].mean(),
+        "bsfc": fuel * 3.6e9 / power,
+        "p_max": np.mean([d[f"p_max[{k}]"].mean() for k in range(1, 21)]) / 1e5,
+        "t_ex": np.mean([d[f"T_ex_gas[{k}]"].mean() for k in range(1, 21)]) - 273.15,
+        "boost": d["boost_pressure"].mean() / 1e5,
+        "lambda": d["air_mass_flow"].mean() / (fuel * 14.5),
+    }
+
+
+@pytest.fixture(scope="module")
+def points(engine, controller):
+    return {load: operating_point(engine, controller, load) for load in RANGES}
+
+
+@pytest.mark.parametrize("load", sorted(RANGES))
+def test_operating_point_is_inside_the_engine_class_ranges(points, load):
+    p = points[load]
+    # the governor holds 1500 r/min within its steady band, so power is load x rated power
+    assert abs(p["speed"] - 1500 * RPM) < 0.005 * 1500 * RPM, p
+    expected_power = load * RATED_TORQUE * 1500 * RPM
+    assert abs(p["power"] - expected_power) < 0.03 * expected_power, p
+    names = ("bsfc", "p_max", "t_ex", "boost", "lambda")
+    for name, (low, high) in zip(names, RANGES[load]):
+        assert low <= p[name] <= high, f"{name} = {p[name]:.2f} outside {low}..{high} at {load:.0%}: {p}"
+
+
+def test_rated_power_is_3600_kw(points):
+    assert abs(points[1.0]["power"] - 3.6e6) < 0.03 * 3.6e6
+
+
+def test_figures_move_the_right_way_with_load(points):
+    loads = sorted(points)
+    for name in ("p_max", "t_ex", "boost"):
+        values = [points[l][name] for l in loads]
+        assert all(b > a for a, b in zip(values, values[1:])), (name, values)
+    # the engine gets richer as it is loaded
+    lambdas = [points[l]["lambda"] for l in loads]
+    assert lambdas[-1] < lambdas[0], lambdas
