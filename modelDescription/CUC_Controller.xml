@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{7f705529-d4dc-e55e-921a-56d74a03242d}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{53078931-c238-f49c-3d9f-36055aa1d07f}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -831,13 +831,13 @@
       <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="0.05235987755982989"/>
     </ScalarVariable>
     <ScalarVariable name="map_main_soi[4]" valueReference="257" description="Injection map: main start of injection before TDC at breakpoint 4" causality="parameter" variability="tunable">
-      <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="-0.03490658503988659"/>
+      <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="-0.05235987755982989"/>
     </ScalarVariable>
     <ScalarVariable name="map_main_soi[5]" valueReference="258" description="Injection map: main start of injection before TDC at breakpoint 5" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="-0.017453292519943295"/>
     </ScalarVariable>
     <ScalarVariable name="map_main_soi[6]" valueReference="259" description="Injection map: main start of injection before TDC at breakpoint 6" causality="parameter" variability="tunable">
-      <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="-0.008726646259971648"/>
+      <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="map_rail_pressure[1]" valueReference="260" description="Injection map: rail pressure set point at breakpoint 1" causality="parameter" variability="tunable">
       <Real unit="Pa" displayUnit="bar" min="10000000.0" max="250000000.0" start="80000000.0"/>

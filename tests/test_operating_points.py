@@ -3,12 +3,9 @@
 of ../shared/reference/engine-class-data.md at 25, 50, 75 and 100 % of rated torque, and moving
 the right way with load."""
 
-import math
-
-import numpy as np
 import pytest
 
-from pair import RATED_TORQUE, RPM, Pair
+from pair import RATED_TORQUE, RPM, operating_point
 
 # load fraction: (BSFC g/kWh, p_max bar, cylinder-outlet T_ex degC, boost bar abs, lambda)
 RANGES = {
@@ -17,34 +14,6 @@ RANGES = {
     0.75: ((192, 215), (140, 190), (420, 500), (2.8, 3.8), (1.8, 2.4)),
     1.00: ((192, 215), (170, 220), (460, 560), (3.8, 4.8), (1.7, 2.2)),
 }
-RAMP = 4.0
-SETTLE = 16.0
-AVERAGE = 4.0
-
-
-def operating_point(engine, controller, load):
-    pair = Pair(engine, controller, controller_values={"strategy": 0}, step=1e-3)
-    pair.load = lambda t: load * RATED_TORQUE * min(t / RAMP, 1.0)
-    try:
-        pair.run(SETTLE)
-        names = ["brake_power", "fuel_mass_flow", "air_mass_flow", "boost_pressure", "engine_speed"]
-        names += [f"p_max[{k}]" for k in range(1, 21)] + [f"T_ex_gas[{k}]" for k in range(1, 21)]
-        d = pair.run(AVERAGE, record=names, every=20)
-    finally:
-        pair.free()
-    power = d["brake_power"].mean()
-    fuel = d["fuel_mass_flow"].mean()
-    return {
-        "power": power,
-        "speed": d["engine_speed"].mean(),
-        "bsfc": fuel * 3.6e9 / power,
-        "p_max": np.mean([d[f"p_max[{k}]"].mean() for k in range(1, 21)]) / 1e5,
-        "t_ex": np.mean([d[f"T_ex_gas[{k}]"].mean() for k in range(1, 21)]) - 273.15,
-        "boost": d["boost_pressure"].mean() / 1e5,
-        "lambda": d["air_mass_flow"].mean() / (fuel * 14.5),
-    }
-
-
 @pytest.fixture(scope="module")
 def points(engine, controller):
     return {load: operating_point(engine, controller, load) for load in RANGES}

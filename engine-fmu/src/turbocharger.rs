@@ -109,6 +109,7 @@ mod tests {
         let stopped = compressor(0.0, 1.0e5, 298.0, 0.8e5);
         // an orifice of 0.015 m² at a pressure ratio of 0.8: several kg/s, no work on the air
         assert!((2.0..8.0).contains(&stopped.mass_flow), "{:?}", stopped);
-        assert!(compressor(0.0, 1.0e5, 298.0, 1.0e5).mass_flow < 0.01);
+        // at equal pressures only the map's floor flow of a 1 m/s tip speed remains
+        assert!(compressor(0.0, 1.0e5, 298.0, 1.0e5).mass_flow < 0.02);
     }
 }
