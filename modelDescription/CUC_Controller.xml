@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{53078931-c238-f49c-3d9f-36055aa1d07f}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{a116092e-775f-09ff-ee50-b941d359c8b0}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -828,10 +828,10 @@
       <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="0.06981317007977318"/>
     </ScalarVariable>
     <ScalarVariable name="map_main_soi[3]" valueReference="256" description="Injection map: main start of injection before TDC at breakpoint 3" causality="parameter" variability="tunable">
-      <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="0.05235987755982989"/>
+      <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="0.03490658503988659"/>
     </ScalarVariable>
     <ScalarVariable name="map_main_soi[4]" valueReference="257" description="Injection map: main start of injection before TDC at breakpoint 4" causality="parameter" variability="tunable">
-      <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="-0.05235987755982989"/>
+      <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="-0.06981317007977318"/>
     </ScalarVariable>
     <ScalarVariable name="map_main_soi[5]" valueReference="258" description="Injection map: main start of injection before TDC at breakpoint 5" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="-0.5235987755982988" max="0.6981317007977318" start="-0.017453292519943295"/>

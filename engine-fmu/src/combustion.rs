@@ -97,14 +97,31 @@ pub fn burn(
         return 0.0;
     }
     state.time_since_ignition += dt;
+    if state.premixed_fuel <= 0.0 && state.diffusion_fuel <= 0.0 {
+        // burned out (or waiting for a post injection): no rate to evaluate
+        return 0.0;
+    }
     // equation 2: premixed, Arrhenius rate growing with (t − t_ign)²
     let t = state.time_since_ignition;
-    let premixed_rate = c.premixed * (-c.activation_temperature / temperature).exp() * t * t;
-    let premixed = state.premixed_fuel * (premixed_rate * dt).min(1.0);
+    let premixed = if state.premixed_fuel > 0.0 {
+        let premixed_rate = c.premixed * (-c.activation_temperature / temperature).exp() * t * t;
+        state.premixed_fuel * (premixed_rate * dt).min(1.0)
+    } else {
+        0.0
+    };
     // equation 3: diffusion, mixing rate sqrt(k) / V^(1/3), limited by the oxygen left (F_egr)
-    let k = state.turbulence + 1.5 * mean_piston_speed * mean_piston_speed;
-    let diffusion_rate = c.diffusion * oxygen_availability * k.sqrt() / volume.cbrt();
-    let diffusion = state.diffusion_fuel * (diffusion_rate * dt).min(1.0);
+    let diffusion = if state.diffusion_fuel > 0.0 {
+        let k = state.turbulence + 1.5 * mean_piston_speed * mean_piston_speed;
+        let diffusion_rate = c.diffusion * oxygen_availability * k.sqrt() / volume.cbrt();
+        state.diffusion_fuel * (diffusion_rate * dt).min(1.0)
+    } else {
+        0.0
+    };
+    // pools below a nanogram are burned out (their rate would only decay geometrically)
+    let (premixed, diffusion) = (
+        if state.premixed_fuel - premixed < 1e-12 { state.premixed_fuel } else { premixed },
+        if state.diffusion_fuel - diffusion < 1e-12 { state.diffusion_fuel } else { diffusion },
+    );
     state.premixed_fuel -= premixed;
     state.diffusion_fuel -= diffusion;
     premixed + diffusion

@@ -50,12 +50,16 @@ pub fn valves_closed(theta: f64) -> bool {
 /// Isentropic flow through an orifice of effective area `area`, kg/s, positive from the
 /// upstream side (p_up, T_up) to the downstream pressure p_down; choked below the critical
 /// pressure ratio. Near equal pressures the flow is linearized so explicit steps stay stable.
+/// The powers of the pressure ratio are built from one logarithm (powf is the costliest call
+/// in the plant: performance-notes.md).
 #[inline]
 pub fn orifice_flow(area: f64, p_up: f64, t_up: f64, p_down: f64, gamma: f64) -> f64 {
     let ratio = (p_down / p_up).clamp(0.0, 1.0);
-    let critical = (2.0 / (gamma + 1.0)).powf(gamma / (gamma - 1.0));
-    let g = if ratio <= critical {
-        (gamma * (2.0 / (gamma + 1.0)).powf((gamma + 1.0) / (gamma - 1.0))).sqrt()
+    let ln_critical_base = (2.0 / (gamma + 1.0)).ln();
+    // critical ratio (2/(γ+1))^(γ/(γ−1)), compared in logarithms
+    let ln_critical = gamma / (gamma - 1.0) * ln_critical_base;
+    let g = if ratio <= 0.0 || ratio.ln() <= ln_critical {
+        (gamma * ((gamma + 1.0) / (gamma - 1.0) * ln_critical_base).exp()).sqrt()
     } else if ratio > 0.995 {
         // Ψ(r) → 0 like sqrt(1 − r); blend linearly to zero over the last half percent
         let at = 0.995f64;
@@ -66,9 +70,11 @@ pub fn orifice_flow(area: f64, p_up: f64, t_up: f64, p_down: f64, gamma: f64) ->
     area * p_up / (gas::GAS_CONSTANT * t_up).sqrt() * g
 }
 
+/// Ψ = sqrt(2γ/(γ−1) (r^(2/γ) − r^((γ+1)/γ))), with r^(1/γ) from one ln and one exp.
 #[inline]
 fn psi(ratio: f64, gamma: f64) -> f64 {
-    (2.0 * gamma / (gamma - 1.0) * (ratio.powf(2.0 / gamma) - ratio.powf((gamma + 1.0) / gamma))).max(0.0).sqrt()
+    let root = (ratio.ln() / gamma).exp();
+    (2.0 * gamma / (gamma - 1.0) * (root * root - ratio * root)).max(0.0).sqrt()
 }
 
 /// Signed flow from side a to side b through one orifice.
@@ -142,6 +148,17 @@ mod tests {
         assert!((flow - textbook).abs() / textbook < 0.01, "{flow} vs {textbook}");
         assert_eq!(orifice_flow(1e-4, 2e5, 300.0, 2e5, 1.4), 0.0);
         assert!(signed_flow(1e-4, 1e5, 300.0, 1.4, 2e5, 300.0, 1.4) < 0.0);
+    }
+
+    #[test]
+    fn subcritical_flow_matches_the_saint_venant_formula() {
+        for ratio in [0.6f64, 0.8, 0.95, 0.99] {
+            let gamma: f64 = 1.35;
+            let textbook = 1e-4 * 2e5 / (287.0f64 * 400.0).sqrt()
+                * (2.0 * gamma / (gamma - 1.0) * (ratio.powf(2.0 / gamma) - ratio.powf((gamma + 1.0) / gamma))).sqrt();
+            let flow = orifice_flow(1e-4, 2e5, 400.0, ratio * 2e5, gamma);
+            assert!((flow - textbook).abs() / textbook < 1e-12, "{ratio}: {flow} vs {textbook}");
+        }
     }
 
     #[test]

@@ -31,6 +31,13 @@ pub struct Kinematics {
 #[inline]
 pub fn kinematics(theta: f64, rod_ratio: f64) -> Kinematics {
     let (sin, cos) = theta.sin_cos();
+    kinematics_of(sin, cos, rod_ratio)
+}
+
+/// The same from the sine and cosine of the crank angle (the plant gets them for all 20
+/// cylinders from one `sin_cos` of the shaft angle by the angle-difference formulas).
+#[inline]
+pub fn kinematics_of(sin: f64, cos: f64, rod_ratio: f64) -> Kinematics {
     let root = (1.0 - rod_ratio * rod_ratio * sin * sin).sqrt();
     let rod = CRANK_RADIUS / rod_ratio;
     let piston = CRANK_RADIUS * (1.0 - cos) + rod * (1.0 - root);
@@ -48,13 +55,17 @@ pub fn kinematics(theta: f64, rod_ratio: f64) -> Kinematics {
     }
 }
 
-/// Wraps an angle into [0, 4 pi).
+/// Wraps an angle into [0, 4 pi); a subtraction instead of fmod for angles within a few
+/// cycles (the plant's are), fmod beyond.
 #[inline]
 pub fn wrap_cycle(theta: f64) -> f64 {
     let cycle = 4.0 * std::f64::consts::PI;
-    let t = theta % cycle;
-    if t < 0.0 {
-        t + cycle
+    let t = if theta.abs() < 2.0 * cycle { theta } else { theta % cycle };
+    let t = if t < 0.0 { t + cycle } else { t };
+    let t = if t < 0.0 { t + cycle } else { t };
+    let t = if t >= cycle { t - cycle } else { t };
+    if t >= cycle {
+        t - cycle
     } else {
         t
     }
@@ -81,6 +92,17 @@ mod tests {
             let e = 1e-6;
             let numeric = (kinematics(theta + e, 0.27).volume - kinematics(theta - e, 0.27).volume) / (2.0 * e);
             assert!((numeric - kinematics(theta, 0.27).dvolume).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn wrapping_matches_fmod() {
+        let cycle = 4.0 * PI;
+        for i in -400..400 {
+            let theta = i as f64 * 0.37;
+            let expected = theta.rem_euclid(cycle);
+            assert!((wrap_cycle(theta) - expected).abs() < 1e-12, "{theta}");
+            assert!((0.0..cycle).contains(&wrap_cycle(theta)));
         }
     }
 }

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::geometry::{Kinematics, BORE, DISPLACEMENT};
+use crate::geometry::{Kinematics, DISPLACEMENT};
 
 /// Wall temperatures of head, piston and liner at rated load, K (typical for a high-speed diesel).
 pub const RATED_WALL_TEMPERATURES: [f64; 3] = [560.0, 590.0, 430.0];
@@ -39,6 +39,9 @@ const C2_COMBUSTION: f64 = 3.24e-3;
 /// Calibration multiplier on the Woschni coefficient (matches the wall-heat share of this engine class).
 pub const WOSCHNI_MULTIPLIER: f64 = 1.0;
 
+/// D^-0.2 of the Woschni correlation for the 170 mm bore (0.170^-0.2).
+const BORE_FACTOR: f64 = 1.425_312_9;
+
 /// Reference state at inlet-valve closing, for Woschni's combustion term.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 pub struct ClosingState {
@@ -62,14 +65,14 @@ pub fn wall_heat_flow(
     let mut w = if valves_closed { C1_CLOSED } else { C1_GAS_EXCHANGE } * mean_piston_speed;
     if valves_closed && combustion_started {
         // motored pressure: polytropic compression/expansion from inlet closing
-        let motored = closing.pressure * (closing.volume / geometry.volume).powf(1.35);
+        let motored = closing.pressure * (1.35 * (closing.volume / geometry.volume).ln()).exp();
         let combustion = C2_COMBUSTION * DISPLACEMENT * closing.temperature / (closing.pressure * closing.volume)
             * (pressure - motored).max(0.0);
         w += combustion;
     }
     let w = w.max(0.1);
     // powers through one ln each (powf is the costliest call in this model)
-    let alpha = WOSCHNI_MULTIPLIER * 3.26 * (0.8 * (pressure * 1e-3).ln() - 0.53 * temperature.ln() + 0.8 * w.ln()).exp() * BORE.powf(-0.2);
+    let alpha = WOSCHNI_MULTIPLIER * 3.26 * BORE_FACTOR * (0.8 * (pressure * 1e-3).ln() - 0.53 * temperature.ln() + 0.8 * w.ln()).exp();
     let areas = [geometry.area_head, geometry.area_piston, geometry.area_liner];
     let mut q = 0.0;
     for i in 0..3 {
@@ -81,7 +84,7 @@ pub fn wall_heat_flow(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::kinematics;
+    use crate::geometry::{kinematics, BORE};
 
     #[test]
     fn woschni_coefficient_has_the_right_magnitude() {
@@ -93,6 +96,11 @@ mod tests {
         let mean_wall = 560.0;
         let alpha = q / (area * (1200.0 - mean_wall));
         assert!((800.0..4000.0).contains(&alpha), "alpha {alpha}");
+    }
+
+    #[test]
+    fn bore_factor_is_the_bore_to_the_minus_one_fifth() {
+        assert!((BORE_FACTOR - BORE.powf(-0.2)).abs() < 1e-6);
     }
 
     #[test]

@@ -21,13 +21,16 @@ use crate::turbocharger::{self, Turbocharger};
 const PI: f64 = std::f64::consts::PI;
 const CYCLE: f64 = 4.0 * PI;
 pub const AMBIENT_PRESSURE: f64 = 101_325.0;
-/// Back pressure after the turbines (silencer, exhaust piping), Pa.
-const TURBINE_BACK_PRESSURE: f64 = 105_000.0;
+/// Pressure drop of the exhaust piping and silencer after each turbine at its rated gas flow,
+/// Pa, growing with the square of the flow (turbulent pipe and silencer losses).
+const EXHAUST_SYSTEM_DROP: f64 = 4_000.0;
+const EXHAUST_SYSTEM_RATED_FLOW: f64 = 3.0;
 const RECEIVER_VOLUME: f64 = 0.15;
 const MANIFOLD_VOLUME: f64 = 0.06;
 pub const RATED_SPEED: f64 = 1500.0 * PI / 30.0;
-/// Largest crank-angle step of the integration, rad (0.5 deg CA).
-pub const MAX_STEP_ANGLE: f64 = 0.5 * PI / 180.0;
+/// Largest crank-angle step of the integration, rad (1 deg CA; cylinders in their combustion
+/// window take two half steps).
+pub const MAX_STEP_ANGLE: f64 = 1.0 * PI / 180.0;
 /// Largest time step, s (bounds the step at low speed and at rest).
 pub const MAX_STEP_TIME: f64 = 1.0e-4;
 /// Speed-window ticks: one every 6 deg CA, 120 per cycle.
@@ -100,6 +103,10 @@ pub struct Plant {
     pub fuel_factor: [f64; CYLINDERS],
     pub charge_factor: [f64; CYLINDERS],
     pub previous_local_angle: [f64; CYLINDERS],
+    /// each cylinder's phase (firing position plus TDC offset) and its sine and cosine, cached
+    /// so one `sin_cos` of the shaft angle per step gives every cylinder's by angle differences
+    pub phase: [f64; CYLINDERS],
+    pub phase_sin_cos: [[f64; 2]; CYLINDERS],
     pub previous_timing_angle: [f64; CYLINDERS],
     pub sums: [CycleSums; CYLINDERS],
     /// sums of the last completed cycle, kept for the energy-balance check
@@ -131,6 +138,25 @@ pub struct Plant {
     pub random: MarsagliaPolar,
 }
 
+/// The in-cylinder changes of one step (before valve flows).
+struct InCylinder {
+    mass: f64,
+    energy: f64,
+    burned: f64,
+    injected: f64,
+    torque: f64,
+}
+
+/// Crank angles (the cylinder's own, 0 = firing TDC) from 30 deg before to 90 deg after firing
+/// TDC: injection and the fast part of combustion, integrated at half the step.
+const COMBUSTION_WINDOW_START: f64 = CYCLE - 30.0 * PI / 180.0;
+const COMBUSTION_WINDOW_END: f64 = 90.0 * PI / 180.0;
+
+#[inline]
+fn in_combustion_window(theta: f64) -> bool {
+    !(COMBUSTION_WINDOW_END..COMBUSTION_WINDOW_START).contains(&theta)
+}
+
 /// Global crank angle of each cylinder's firing TDC: its place in the firing order × 36°.
 fn firing_phase(cylinder: usize) -> f64 {
     firing_position(cylinder) as f64 * CYCLE / CYLINDERS as f64
@@ -160,6 +186,8 @@ impl Plant {
             fuel_factor: [1.0; CYLINDERS],
             charge_factor: [1.0; CYLINDERS],
             previous_local_angle: [0.0; CYLINDERS],
+            phase: [f64::NAN; CYLINDERS],
+            phase_sin_cos: [[0.0; 2]; CYLINDERS],
             previous_timing_angle: [0.0; CYLINDERS],
             sums: [CycleSums::default(); CYLINDERS],
             last_sums: [CycleSums::default(); CYLINDERS],
@@ -235,14 +263,25 @@ impl Plant {
         let mut injected_total = 0.0;
         let mut indicated_torque = 0.0;
         let mean_p_max = self.results.p_max.iter().sum::<f64>() / CYLINDERS as f64;
+        for k in 0..CYLINDERS {
+            let phase = firing_phase(k) + c.tdc_offset[k];
+            if phase != self.phase[k] {
+                let (sin, cos) = phase.sin_cos();
+                self.phase[k] = phase;
+                self.phase_sin_cos[k] = [sin, cos];
+            }
+        }
+        let (shaft_sin, shaft_cos) = self.crank_angle.sin_cos();
 
         for k in 0..CYLINDERS {
-            let theta = geometry::wrap_cycle(self.crank_angle - firing_phase(k) - c.tdc_offset[k]);
-            let g = geometry::kinematics(theta, self.build.rod_ratio);
-            let m = self.mass[k];
-            let x = (self.burned[k] / m).clamp(0.0, 1.0);
-            let t = gas::temperature(self.energy[k] / m, x);
-            let p = m * GAS_CONSTANT * t / g.volume;
+            let theta = geometry::wrap_cycle(self.crank_angle - self.phase[k]);
+            let [phase_sin, phase_cos] = self.phase_sin_cos[k];
+            let g = geometry::kinematics_of(
+                shaft_sin * phase_cos - shaft_cos * phase_sin,
+                shaft_cos * phase_cos + shaft_sin * phase_sin,
+                self.build.rod_ratio,
+            );
+            let (p, t, x) = self.gas_state(k, g.volume);
             self.pressure[k] = p;
 
             // cycle boundary at inlet closing: results of the finished cycle, new variation draws
@@ -251,71 +290,28 @@ impl Plant {
             }
             self.previous_local_angle[k] = theta;
 
-            // injections, timed by the ECU's TDC reference (nominal phase, without the offset)
-            let timing = timing_angle(self.crank_angle, k);
-            let previous_timing = self.previous_timing_angle[k];
-            for i in 0..3 {
-                let start = -c.soi[i][k];
-                if previous_timing < start && timing >= start && timing - previous_timing < PI {
-                    self.injection_remaining[i][k] = (c.duration[i][k] - fuel_system::DEAD_TIME).max(0.0);
-                }
-            }
-            self.previous_timing_angle[k] = timing;
-            let mut injected = 0.0;
-            let mut spray_velocity = 0.0;
-            let delivery = (1.0 + c.injector_deviation[k]).max(0.0) * self.fuel_factor[k];
-            if self.injection_remaining.iter().any(|r| r[k] > 0.0) {
-                let flow = fuel_system::injector_flow(self.rail.pressure, p);
-                spray_velocity = fuel_system::spray_velocity(flow);
-                for i in 0..3 {
-                    let open = self.injection_remaining[i][k].min(dt);
-                    self.injection_remaining[i][k] -= open;
-                    injected += flow * delivery * open;
-                }
-                // the rail loses what the injectors deliver (a dead injector draws nothing)
-                injected_total += injected;
-            }
-
-            let oxygen = (1.0 - x).max(0.0);
-            let fuel_burned = combustion::burn(
-                &mut self.combustion[k],
-                &combustion::CALIBRATION,
-                dt,
-                injected,
-                spray_velocity,
-                p,
-                t,
-                g.volume,
-                m,
-                oxygen,
-                mean_piston_speed,
-            );
-            self.sums[k].fuel_injected += injected;
-
             let closed = gas_exchange::valves_closed(theta);
-            let wall_heat = heat_transfer::wall_heat_flow(
-                p,
-                t,
-                &g,
-                mean_piston_speed.max(1.0),
-                closed,
-                self.combustion[k].ignited,
-                &self.closing[k],
-                &heat_transfer::wall_temperatures(self.wall_heat_load[k]),
-            ) * dt;
-            let dv = g.dvolume * omega * dt;
-            let work = p * dv;
-            let mut dm = fuel_burned;
-            let mut de = fuel_burned * LOWER_HEATING_VALUE - work - wall_heat;
-            let mut db = fuel_burned * (1.0 + STOICHIOMETRIC_AIR_FUEL);
-            let sums = &mut self.sums[k];
-            sums.work += work;
-            sums.wall_heat += wall_heat;
-            sums.fuel_energy += fuel_burned * LOWER_HEATING_VALUE;
-            sums.p_max = sums.p_max.max(p);
-            sums.mass_in += fuel_burned;
+            if closed && in_combustion_window(theta) {
+                // valves shut: this cylinder alone takes two half steps (finer combustion)
+                let half = 0.5 * dt;
+                let first = self.in_cylinder(k, half, self.crank_angle, &g, p, t, x, omega, mean_piston_speed, c);
+                self.apply(k, first.mass, first.energy, first.burned);
+                let g_mid = geometry::kinematics(theta + omega * half, self.build.rod_ratio);
+                let (p_mid, t_mid, x_mid) = self.gas_state(k, g_mid.volume);
+                let second =
+                    self.in_cylinder(k, half, self.crank_angle + omega * half, &g_mid, p_mid, t_mid, x_mid, omega, mean_piston_speed, c);
+                self.apply(k, second.mass, second.energy, second.burned);
+                injected_total += first.injected + second.injected;
+                indicated_torque += 0.5 * (first.torque + second.torque);
+                continue;
+            }
 
+            let change = self.in_cylinder(k, dt, self.crank_angle, &g, p, t, x, omega, mean_piston_speed, c);
+            injected_total += change.injected;
+            indicated_torque += change.torque;
+            let (mut dm, mut de, mut db) = (change.mass, change.energy, change.burned);
             if !closed {
+                let sums = &mut self.sums[k];
                 let gamma = gas::gamma(t, x);
                 let h = gas::enthalpy(t, x);
                 let intake_area = gas_exchange::intake_area(theta) * self.charge_factor[k];
@@ -364,10 +360,7 @@ impl Plant {
                     }
                 }
             }
-            self.mass[k] = (m + dm).max(1e-7);
-            self.energy[k] += de;
-            self.burned[k] = (self.burned[k] + db).clamp(0.0, self.mass[k]);
-            indicated_torque += crankshaft::cylinder_torque(p, AMBIENT_PRESSURE, g.dvolume, g.dpiston, g.d2piston, omega);
+            self.apply(k, dm, de, db);
         }
 
         // charge-air path: compressors → intercooler → receiver
@@ -398,14 +391,17 @@ impl Plant {
             if exhaust_flow[b] != 0.0 {
                 self.manifolds[b].exchange(exhaust_flow[b], exhaust_enthalpy[b] / exhaust_flow[b], exhaust_burned[b] / exhaust_flow[b]);
             }
-            let turbine_flow = gas_exchange::orifice_flow(turbocharger::TURBINE_AREA, pm, tm, TURBINE_BACK_PRESSURE, gm)
-                * (pm > TURBINE_BACK_PRESSURE) as i32 as f64;
+            // back pressure from the bank's flow (its compressor's air, the last step's value)
+            let relative_flow = self.compressor_flow[b] / EXHAUST_SYSTEM_RATED_FLOW;
+            let back_pressure = AMBIENT_PRESSURE + EXHAUST_SYSTEM_DROP * relative_flow * relative_flow;
+            let turbine_flow = gas_exchange::orifice_flow(turbocharger::TURBINE_AREA, pm, tm, back_pressure, gm)
+                * (pm > back_pressure) as i32 as f64;
             // the waste gate bypasses the turbine once boost exceeds its set point
             let gate = turbocharger::WASTE_GATE_AREA
                 * ((p_receiver - turbocharger::WASTE_GATE_OPENS) / turbocharger::WASTE_GATE_SPAN).clamp(0.0, 1.0);
-            let bypass = if gate > 0.0 { gas_exchange::orifice_flow(gate, pm, tm, TURBINE_BACK_PRESSURE, gm) } else { 0.0 };
+            let bypass = if gate > 0.0 { gas_exchange::orifice_flow(gate, pm, tm, back_pressure, gm) } else { 0.0 };
             self.manifolds[b].exchange(-(turbine_flow + bypass) * dt, hm, xm);
-            let turbine_power = turbocharger::turbine_power(self.turbochargers[b].speed, turbine_flow, pm, tm, TURBINE_BACK_PRESSURE);
+            let turbine_power = turbocharger::turbine_power(self.turbochargers[b].speed, turbine_flow, pm, tm, back_pressure);
             self.turbochargers[b].advance(dt, turbine_power, compressor_power[b]);
         }
 
@@ -437,6 +433,104 @@ impl Plant {
             let last = self.thermocouple_reading[k];
             self.thermocouple_reading[k] =
                 thermocouple::reading(&mut self.probe_temperature[k], last, gas_temperature, c.thermocouple_fault[k], dt);
+        }
+    }
+
+    /// Pressure, temperature and burned fraction of cylinder k's charge at volume `volume`.
+    #[inline]
+    fn gas_state(&self, k: usize, volume: f64) -> (f64, f64, f64) {
+        let m = self.mass[k];
+        let x = (self.burned[k] / m).clamp(0.0, 1.0);
+        let t = gas::temperature(self.energy[k] / m, x);
+        (m * GAS_CONSTANT * t / volume, t, x)
+    }
+
+    /// Adds a change of mass, internal energy and burned mass to cylinder k.
+    #[inline]
+    fn apply(&mut self, k: usize, mass: f64, energy: f64, burned: f64) {
+        self.mass[k] = (self.mass[k] + mass).max(1e-7);
+        self.energy[k] += energy;
+        self.burned[k] = (self.burned[k] + burned).clamp(0.0, self.mass[k]);
+    }
+
+    /// What happens inside cylinder k over `dt` at shaft angle `crank_angle`, valves aside:
+    /// injection (timed by the ECU's TDC reference: nominal phase, without the offset),
+    /// combustion, wall heat (equation 4's terms but the valve flows), piston work and torque.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn in_cylinder(
+        &mut self,
+        k: usize,
+        dt: f64,
+        crank_angle: f64,
+        g: &geometry::Kinematics,
+        p: f64,
+        t: f64,
+        x: f64,
+        omega: f64,
+        mean_piston_speed: f64,
+        c: &Commands,
+    ) -> InCylinder {
+        let timing = timing_angle(crank_angle, k);
+        let previous_timing = self.previous_timing_angle[k];
+        for i in 0..3 {
+            let start = -c.soi[i][k];
+            if previous_timing < start && timing >= start && timing - previous_timing < PI {
+                self.injection_remaining[i][k] = (c.duration[i][k] - fuel_system::DEAD_TIME).max(0.0);
+            }
+        }
+        self.previous_timing_angle[k] = timing;
+        let mut injected = 0.0;
+        let mut spray_velocity = 0.0;
+        if self.injection_remaining.iter().any(|r| r[k] > 0.0) {
+            let delivery = (1.0 + c.injector_deviation[k]).max(0.0) * self.fuel_factor[k];
+            let flow = fuel_system::injector_flow(self.rail.pressure, p);
+            spray_velocity = fuel_system::spray_velocity(flow);
+            for i in 0..3 {
+                let open = self.injection_remaining[i][k].min(dt);
+                self.injection_remaining[i][k] -= open;
+                // the rail loses what the injectors deliver (a dead injector draws nothing)
+                injected += flow * delivery * open;
+            }
+        }
+        let fuel_burned = combustion::burn(
+            &mut self.combustion[k],
+            &combustion::CALIBRATION,
+            dt,
+            injected,
+            spray_velocity,
+            p,
+            t,
+            g.volume,
+            self.mass[k],
+            (1.0 - x).max(0.0),
+            mean_piston_speed,
+        );
+        let closed = gas_exchange::valves_closed(geometry::wrap_cycle(crank_angle - self.phase[k]));
+        let wall_heat = heat_transfer::wall_heat_flow(
+            p,
+            t,
+            g,
+            mean_piston_speed.max(1.0),
+            closed,
+            self.combustion[k].ignited,
+            &self.closing[k],
+            &heat_transfer::wall_temperatures(self.wall_heat_load[k]),
+        ) * dt;
+        let work = p * g.dvolume * omega * dt;
+        let sums = &mut self.sums[k];
+        sums.fuel_injected += injected;
+        sums.work += work;
+        sums.wall_heat += wall_heat;
+        sums.fuel_energy += fuel_burned * LOWER_HEATING_VALUE;
+        sums.p_max = sums.p_max.max(p);
+        sums.mass_in += fuel_burned;
+        InCylinder {
+            mass: fuel_burned,
+            energy: fuel_burned * LOWER_HEATING_VALUE - work - wall_heat,
+            burned: fuel_burned * (1.0 + STOICHIOMETRIC_AIR_FUEL),
+            injected,
+            torque: crankshaft::cylinder_torque(p, AMBIENT_PRESSURE, g.dvolume, g.dpiston, g.d2piston, omega),
         }
     }
 

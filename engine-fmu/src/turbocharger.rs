@@ -17,9 +17,9 @@ const PASSAGE_AREA: f64 = 0.015;
 /// Turbine: effective nozzle area, m², peak efficiency, best blade speed ratio, diameter.
 pub const TURBINE_AREA: f64 = 4.6e-3;
 /// Waste gate: opens from `WASTE_GATE_OPENS` boost pressure over `WASTE_GATE_SPAN` to `WASTE_GATE_AREA` m².
-pub const WASTE_GATE_OPENS: f64 = 3.0e5;
+pub const WASTE_GATE_OPENS: f64 = 2.7e5;
 pub const WASTE_GATE_SPAN: f64 = 2.4e5;
-pub const WASTE_GATE_AREA: f64 = 0.9e-3;
+pub const WASTE_GATE_AREA: f64 = 0.7e-3;
 const PEAK_TURBINE_EFFICIENCY: f64 = 0.78;
 const BEST_BLADE_SPEED_RATIO: f64 = 0.7;
 const TURBINE_DIAMETER: f64 = 0.30;
