@@ -71,8 +71,8 @@ pub fn wall_heat_flow(
         w += combustion;
     }
     let w = w.max(0.1);
-    // powers through one ln each (powf is the costliest call in this model)
-    let alpha = WOSCHNI_MULTIPLIER * 3.26 * BORE_FACTOR * (0.8 * (pressure * 1e-3).ln() - 0.53 * temperature.ln() + 0.8 * w.ln()).exp();
+    // (p w)^0.8 T^-0.53 from two logarithms and one exp (powf is the costliest call here)
+    let alpha = WOSCHNI_MULTIPLIER * 3.26 * BORE_FACTOR * (0.8 * (pressure * 1e-3 * w).ln() - 0.53 * temperature.ln()).exp();
     let areas = [geometry.area_head, geometry.area_piston, geometry.area_liner];
     let mut q = 0.0;
     for i in 0..3 {
