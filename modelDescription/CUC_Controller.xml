@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{a116092e-775f-09ff-ee50-b941d359c8b0}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{082d6a7c-14fa-7047-451c-74c2fbf854b8}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -880,6 +880,66 @@
     </ScalarVariable>
     <ScalarVariable name="rail_integral_time" valueReference="273" description="Rail-pressure loop integral time" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0.001" max="100.0" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="acceleration_window_offset" valueReference="274" description="Start of each cylinder&apos;s angular-acceleration window after its firing TDC" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="0.0" max="0.6283185307179586" start="0.17453292519943295"/>
+    </ScalarVariable>
+    <ScalarVariable name="acceleration_window_length" valueReference="275" description="Length of each cylinder&apos;s angular-acceleration window" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="0.017453292519943295" max="0.6283185307179586" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_cv_band" valueReference="276" description="Band of speed_cv: non-uniformity beyond it starts the fuel compensation" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="10.0" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="regulation_band" valueReference="277" description="Relative speed deviation from the governor&apos;s reference beyond which compensation is held off" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="exhaust_valid_delay" valueReference="278" description="Running time after the start (or a warm start) before exhaust temperatures are used" causality="parameter" variability="tunable">
+      <Real unit="s" displayUnit="ms" min="0.0" max="3600.0" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_minimum" valueReference="279" description="Lowest plausible exhaust thermocouple reading" causality="parameter" variability="tunable">
+      <Real unit="K" displayUnit="degC" min="0.0" max="2000.0" start="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_maximum" valueReference="280" description="Highest plausible exhaust thermocouple reading" causality="parameter" variability="tunable">
+      <Real unit="K" displayUnit="degC" min="0.0" max="2000.0" start="1400.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="misfire_temperature_drop" valueReference="281" description="A cylinder reading this much below the mean of the others is misfiring" causality="parameter" variability="tunable">
+      <Real unit="K" displayUnit="degC" min="1.0" max="1000.0" start="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="misfire_alarm_limit" valueReference="282" description="More misfiring cylinders than this raise alarm" causality="parameter" variability="tunable">
+      <Integer min="0" max="20" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="misfire_shutdown_limit" valueReference="283" description="More misfiring cylinders than this raise shutdown and stop all injection" causality="parameter" variability="tunable">
+      <Integer min="0" max="20" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="compensation_interval" valueReference="284" description="Time between exhaust-temperature compensation steps (the thermocouples settle in between)" causality="parameter" variability="tunable">
+      <Real unit="s" displayUnit="ms" min="0.1" max="3600.0" start="8.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compensation_gain" valueReference="285" description="Fraction of the estimated fuel error corrected per compensation step" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="2.0" start="0.7"/>
+    </ScalarVariable>
+    <ScalarVariable name="compensation_max_step" valueReference="286" description="Largest change of a fuel ratio per step" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="compensation_max_deviation" valueReference="287" description="Largest distance of a fuel ratio from 1" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="compensation_limit" valueReference="288" description="Compensation counter: steps without improving uniformity after which adjusting stops" causality="parameter" variability="tunable">
+      <Integer min="0" max="10000" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="temperature_fuel_sensitivity" valueReference="289" description="Relative exhaust temperature rise over the charge air per relative fuel change of one cylinder" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.05" max="10.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="temperature_dead_band" valueReference="290" description="Exhaust temperature deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
+      <Real unit="K" displayUnit="degC" min="0.0" max="100.0" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_interval" valueReference="291" description="Time between cylinder-pressure loop steps" causality="parameter" variability="tunable">
+      <Real unit="s" displayUnit="ms" min="0.01" max="3600.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain" valueReference="292" description="Fraction of each cylinder&apos;s relative IMEP deviation corrected per pressure-loop step" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="2.0" start="0.7"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_dead_band" valueReference="293" description="Relative IMEP deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.0002"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

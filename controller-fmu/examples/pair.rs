@@ -3,7 +3,9 @@
 //! is a controller input, is copied at each communication point.
 //!
 //! `cargo run --release -p controller-fmu --example pair -- LOAD_FRACTION SECONDS [STEP] [INITIAL_RPM]`
-//! (the load is ramped in over 4 s; INITIAL_RPM 0 starts from rest).
+//! (the load is ramped in over 4 s; INITIAL_RPM 0 starts from rest). Environment: STRATEGY
+//! (default 1), DEAD=K@T (cylinder index K's injector dies at T s), FAULT=K@T@F (thermocouple
+//! fault F on cylinder K from T s).
 
 use chd622v20_engine::EngineModel;
 use cuc_controller::ControllerModel;
@@ -49,7 +51,22 @@ fn main() {
     let ep = signals::engine::ports();
     let cp = signals::controller::ports();
     ev.set_real(ep.initial_speed, initial_rpm * rpm);
+    if std::env::var("UNIFORM").is_ok() {
+        ev.reals_mut(ep.injector_deviation).fill(0.0);
+    }
+    if let Some(variation) = std::env::var("VARIATION").ok().and_then(|s| s.parse().ok()) {
+        ev.set_real(ep.cyclic_variation, variation);
+    }
     cv.set_boolean(cp.start_request, true);
+    let strategy: i32 = std::env::var("STRATEGY").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
+    cv.integers_mut(cp.strategy)[0] = strategy;
+    let event = |name: &str| -> Option<Vec<f64>> {
+        std::env::var(name).ok().map(|s| s.split('@').map(|x| x.parse().expect("number")).collect())
+    };
+    let dead = event("DEAD");
+    let fault = event("FAULT");
+    let mut imep_sum = [0.0; 20];
+    let mut imep_count = 0.0;
     let mut engine = EngineModel::instantiate(&ev);
     let mut controller = ControllerModel::instantiate(&cv);
     engine.initialize(&mut ev, 0.0, &log).unwrap();
@@ -59,16 +76,61 @@ fn main() {
     let wall = std::time::Instant::now();
     let steps = (seconds / step).round() as u64;
     let mut next_print = 0.0;
+    // printed every PRINT s (default 0.5); CV of IMEP over each cylinder's mean since the last print
+    let print_interval: f64 = std::env::var("PRINT").ok().and_then(|s| s.parse().ok()).unwrap_or(0.5);
     for n in 0..steps {
         let t = n as f64 * step;
         copy(&to_engine, &cv, &mut ev);
         ev.set_real(ep.load_torque, load_fraction * rated_torque * (t / 4.0).min(1.0));
+        if let Some(d) = &dead {
+            if t >= d[1] {
+                ev.reals_mut(ep.injector_deviation)[d[0] as usize] = -1.0;
+            }
+        }
+        if let Some(f) = &fault {
+            if t >= f[1] {
+                ev.integers_mut(ep.thermocouple_fault)[f[0] as usize] = f[2] as i32;
+            }
+        }
         engine.do_step(&mut ev, t, step, &log).unwrap();
         copy(&to_controller, &ev, &mut cv);
         controller.do_step(&mut cv, t, step, &log).unwrap();
         let time = (n + 1) as f64 * step;
+        if std::env::var("TRACE_SPEED").is_ok() && time > seconds - 0.01 {
+            eprintln!("speed {:.2} {:.4}", ev.real(ep.crank_angle).to_degrees(), ev.real(ep.crank_speed));
+        }
+        if std::env::var("GLITCH").is_ok() && time > 6.0 {
+            let imeps = ev.reals(ep.imep);
+            let mean = imeps.iter().sum::<f64>() / 20.0;
+            for k in 0..20 {
+                if (imeps[k] / mean - 1.0).abs() > 0.1 && n % 10 == 0 {
+                    eprintln!("glitch t {time:.4} cylinder {k} imep {:.2} bar mean {:.2} fuel {:.1} mg", imeps[k] / 1e5, mean / 1e5, ev.reals(ep.fuel_mass)[k] * 1e6);
+                }
+            }
+        }
+        for k in 0..20 {
+            imep_sum[k] += ev.reals(ep.imep)[k];
+        }
+        imep_count += 1.0;
         if time >= next_print - 1e-9 {
-            next_print += 0.5;
+            next_print += print_interval;
+            let means: Vec<f64> = imep_sum.iter().map(|s| s / imep_count).collect();
+            let m = means.iter().sum::<f64>() / 20.0;
+            let cv_imep = (means.iter().map(|x| (x - m).powi(2)).sum::<f64>() / 20.0).sqrt() / m.abs().max(1.0);
+            imep_sum = [0.0; 20];
+            imep_count = 0.0;
+            let ratios = cv.reals(cp.fuel_ratio);
+            let status: Vec<String> = cv.integers(cp.cylinder_status).iter().map(|s| s.to_string()).collect();
+            println!(
+                "   cv_imep {:6.3} % speed_cv {:6.4} ratio {:5.3}..{:5.3} status {} alarm {} shutdown {}",
+                cv_imep * 100.0,
+                cv.real(cp.speed_cv),
+                ratios.iter().cloned().fold(f64::INFINITY, f64::min),
+                ratios.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+                status.join(""),
+                cv.boolean(cp.alarm),
+                cv.boolean(cp.shutdown),
+            );
             let mean = |port| ev.reals(port).iter().sum::<f64>() / 20.0;
             let power = ev.real(ep.brake_power);
             let fuel_flow = ev.real(ep.fuel_mass_flow);
@@ -89,6 +151,20 @@ fn main() {
                 fuel_flow * 3.6e6 / (power / 1e3).max(1.0),
                 ev.real(ep.air_mass_flow) / (fuel_flow.max(1e-9) * 14.5),
                 cv.boolean(cp.starter_on),
+            );
+        }
+    }
+    if std::env::var("DUMP").is_ok() {
+        for k in 0..20 {
+            eprintln!(
+                "{:>3} dev {:+.4} ratio {:.4} fuel {:6.1} mg imep {:5.2} bar T_ex {:6.1} K T_gas {:6.1} K",
+                signals::cylinders::cylinder_name(k),
+                ev.reals(ep.injector_deviation)[k],
+                cv.reals(cp.fuel_ratio)[k],
+                ev.reals(ep.fuel_mass)[k] * 1e6,
+                ev.reals(ep.imep)[k] / 1e5,
+                ev.reals(ep.exhaust_temperature_sensor)[k],
+                ev.reals(ep.exhaust_gas_temperature)[k],
             );
         }
     }

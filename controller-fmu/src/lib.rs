@@ -7,6 +7,11 @@ pub mod table;
 pub mod governor;
 pub mod injection_map;
 pub mod rail_control;
+pub mod speed_analysis;
+pub mod exhaust_analysis;
+pub mod misfire;
+pub mod fuel_compensation;
+pub mod pressure_loop;
 pub mod model;
 
 pub use model::ControllerModel;

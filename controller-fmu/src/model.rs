@@ -1,10 +1,10 @@
 //! The controller as the FMI runtime sees it: reads the engine's outputs, the operator inputs and
 //! the parameters, runs the functions of the paper's Figure 12 and writes the engine commands.
 //!
-//! In now: start and speed governor, base injection map, rail-pressure control. The uniformity
-//! functions (speed and exhaust-temperature analysis, misfire handling, fuel compensation and the
-//! cylinder-pressure loop) are the controller issue's remaining work; until they are in,
-//! `fuel_ratio` stays 1 and `cylinder_status` 0 whatever `strategy` says.
+//! Every step: governor, base map and rail control (all strategies), the instantaneous-speed
+//! analysis (`speed_cv`); with `strategy` 1 or 2 the exhaust-temperature analysis, sensor
+//! checks and misfire shielding; with 1 the exhaust-temperature compensation, with 2 the
+//! cylinder-pressure loop. The controller sees only the engine's outputs.
 
 use fmi_export::{Logger, Model, Status};
 use serde::{Deserialize, Serialize};
@@ -12,14 +12,61 @@ use signals::controller::{ports, ControllerPorts};
 use signals::cylinders::CYLINDERS;
 use signals::{Interface, Values};
 
+use crate::exhaust_analysis::{statistics, SensorCheck};
+use crate::fuel_compensation::{CompensationSettings, FuelCompensation};
 use crate::governor::{Governor, GovernorInputs, GovernorSettings, Phase};
 use crate::injection_map::{pulse_spectrum, rail_setpoint, MapSettings};
+use crate::misfire::MisfireDetection;
+use crate::pressure_loop::{Geometry, ImepMeter};
 use crate::rail_control::RailControl;
+use crate::speed_analysis::{coefficient_of_variation, SpeedAnalysis};
 
-#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ControllerModel {
     governor: Governor,
     rail: RailControl,
+    speed: SpeedAnalysis,
+    sensors: SensorCheck,
+    misfire: MisfireDetection,
+    exhaust_loop: FuelCompensation,
+    pressure_loop: FuelCompensation,
+    imep: ImepMeter,
+    /// time the engine began running under the governor (NaN while it is not)
+    running_since: f64,
+    /// speed non-uniformity has left its band once: compensation may run
+    compensation_started: bool,
+}
+
+impl Default for ControllerModel {
+    fn default() -> Self {
+        ControllerModel {
+            governor: Governor::default(),
+            rail: RailControl::default(),
+            speed: SpeedAnalysis::default(),
+            sensors: SensorCheck::default(),
+            misfire: MisfireDetection::default(),
+            exhaust_loop: FuelCompensation::default(),
+            pressure_loop: FuelCompensation::default(),
+            imep: ImepMeter::default(),
+            running_since: f64::NAN,
+            compensation_started: false,
+        }
+    }
+}
+
+fn compensation_settings(v: &Values, p: &ControllerPorts, interval: f64, gain: f64) -> CompensationSettings {
+    let q = &p.parameters;
+    CompensationSettings {
+        interval,
+        gain,
+        max_step: v.real(q.compensation_max_step),
+        max_deviation: v.real(q.compensation_max_deviation),
+        limit: v.integer(q.compensation_limit),
+    }
+}
+
+fn cylinder_names(flags: &[bool; CYLINDERS]) -> String {
+    (0..CYLINDERS).filter(|&k| flags[k]).map(signals::cylinders::cylinder_name).collect::<Vec<_>>().join(", ")
 }
 
 fn governor_settings<'a>(v: &'a Values, p: &ControllerPorts) -> GovernorSettings<'a> {
@@ -87,6 +134,7 @@ impl ControllerModel {
             log.info("logEvents", &format!("t = {time:.4} s: governor {:?} -> {:?}", phase_before, self.governor.phase));
         }
 
+        let ratio = self.uniformity(v, time, log);
         let map = map_settings(v, p);
         let rail_pressure = v.real(p.rail_pressure);
         let boost = v.real(p.boost_pressure);
@@ -98,8 +146,7 @@ impl ControllerModel {
         let mut soi = [[0.0; CYLINDERS]; 3];
         let mut duration = [[0.0; CYLINDERS]; 3];
         for k in 0..CYLINDERS {
-            let ratio = v.reals(p.fuel_ratio)[k];
-            let spectrum = pulse_spectrum(&map, governed.fuel, governed.fuel * ratio, rail_pressure, boost);
+            let spectrum = pulse_spectrum(&map, governed.fuel, governed.fuel * ratio[k], rail_pressure, boost);
             for i in 0..3 {
                 soi[i][k] = spectrum.soi[i];
                 duration[i][k] = spectrum.duration[i];
@@ -113,6 +160,137 @@ impl ControllerModel {
         v.reals_mut(p.post_duration).copy_from_slice(&duration[2]);
         v.set_boolean(p.starter_on, governed.starter_on);
         v.set_real(p.rail_pump_command, pump);
+    }
+}
+
+impl ControllerModel {
+    /// Speed analysis, exhaust-temperature analysis, misfire handling and the strategy's
+    /// compensation loop; returns each cylinder's fuel ratio and writes the status outputs.
+    fn uniformity(&mut self, v: &mut Values, time: f64, log: &Logger) -> [f64; CYLINDERS] {
+        let p = ports();
+        let q = &p.parameters;
+        let strategy = v.integer(p.strategy);
+        let running = matches!(self.governor.phase, Phase::Idle | Phase::Running);
+        if !running {
+            self.running_since = f64::NAN;
+        } else if self.running_since.is_nan() {
+            self.running_since = time;
+        }
+        let monitoring = strategy >= 1;
+        let excluded_from_speed = if monitoring { self.misfire.misfiring } else { [false; CYLINDERS] };
+        self.speed.sample(
+            time,
+            v.real(p.crank_angle),
+            v.real(p.crank_speed),
+            v.real(q.acceleration_window_offset),
+            v.real(q.acceleration_window_length),
+            &excluded_from_speed,
+        );
+        let readings: [f64; CYLINDERS] = std::array::from_fn(|k| v.reals(p.exhaust_temperature_sensor)[k]);
+        let valid = running && time - self.running_since >= v.real(q.exhaust_valid_delay);
+        if monitoring && valid {
+            let failed = self.sensors.check(&readings, v.real(q.sensor_minimum), v.real(q.sensor_maximum));
+            if failed.iter().any(|&f| f) && log.wants(Status::Ok, "logEvents") {
+                log.info("logEvents", &format!("t = {time:.3} s: exhaust temperature sensor out of range, cylinder {}", cylinder_names(&failed)));
+            }
+            let candidates: [bool; CYLINDERS] = std::array::from_fn(|k| !self.sensors.failed[k] && !self.misfire.misfiring[k]);
+            let (alarm, shutdown) = (self.misfire.alarm, self.misfire.shutdown);
+            let misfires = self.misfire.detect(
+                &readings,
+                &candidates,
+                v.real(q.misfire_temperature_drop),
+                v.integer(q.misfire_alarm_limit),
+                v.integer(q.misfire_shutdown_limit),
+            );
+            if log.wants(Status::Ok, "logEvents") {
+                if misfires.iter().any(|&m| m) {
+                    log.info("logEvents", &format!("t = {time:.3} s: misfire, cylinder {} shielded", cylinder_names(&misfires)));
+                }
+                if self.misfire.alarm && !alarm {
+                    log.info("logEvents", &format!("t = {time:.3} s: misfire alarm"));
+                }
+                if self.misfire.shutdown && !shutdown {
+                    log.info("logEvents", &format!("t = {time:.3} s: misfire shutdown, all injection stopped"));
+                }
+            }
+        }
+        let shielded = if monitoring { self.misfire.misfiring } else { [false; CYLINDERS] };
+        let active: [bool; CYLINDERS] = std::array::from_fn(|k| !shielded[k]);
+        let steady = self.governor.phase == Phase::Running
+            && (v.real(p.engine_speed) - self.governor.reference).abs() <= v.real(q.regulation_band) * self.governor.reference;
+        self.compensation_started |= monitoring && valid && self.speed.cv > v.real(q.speed_cv_band);
+
+        let ratio = match strategy {
+            1 => {
+                let s = compensation_settings(v, p, v.real(q.compensation_interval), v.real(q.compensation_gain));
+                self.exhaust_loop.shield(&active, &s);
+                let loop_running = valid && steady && self.compensation_started;
+                if self.exhaust_loop.due(time, loop_running, &s) {
+                    let excluded: [bool; CYLINDERS] = std::array::from_fn(|k| self.sensors.failed[k] || shielded[k]);
+                    let stats = statistics(&readings, &excluded);
+                    let dead_band = v.real(q.temperature_dead_band);
+                    if stats.used.iter().zip(&stats.deviation).any(|(&u, d)| u && d.abs() > dead_band) {
+                        // relative fuel excess from the temperature rise over the charge air
+                        let rise = (stats.mean - v.real(p.boost_temperature)).max(1.0) * v.real(q.temperature_fuel_sensitivity);
+                        let error: [f64; CYLINDERS] =
+                            std::array::from_fn(|k| if stats.deviation[k].abs() > dead_band { stats.deviation[k] / rise } else { 0.0 });
+                        if self.exhaust_loop.step(&error, stats.standard_deviation, &stats.used, &active, &s)
+                            && log.wants(Status::Ok, "logEvents")
+                        {
+                            log.info("logEvents", &format!("t = {time:.3} s: compensation counter ran out, fuel ratios held"));
+                        }
+                    }
+                }
+                self.exhaust_loop.ratio
+            }
+            2 => {
+                let s = compensation_settings(v, p, v.real(q.pressure_interval), v.real(q.pressure_gain));
+                self.pressure_loop.shield(&active, &s);
+                let geometry = Geometry { bore: v.real(p.bore), stroke: v.real(p.stroke), rod_ratio: v.real(p.connecting_rod_ratio) };
+                self.imep.sample(v.real(p.crank_angle), v.reals(p.cylinder_pressure), &geometry);
+                if self.pressure_loop.due(time, valid && steady, &s) {
+                    let means = self.imep.take_means();
+                    let counted: [bool; CYLINDERS] = std::array::from_fn(|k| active[k] && means[k].is_some());
+                    let values: [f64; CYLINDERS] = std::array::from_fn(|k| means[k].unwrap_or(0.0));
+                    let n = counted.iter().filter(|&&c| c).count();
+                    if n >= 2 {
+                        let mean = (0..CYLINDERS).filter(|&k| counted[k]).map(|k| values[k]).sum::<f64>() / n as f64;
+                        let dead_band = v.real(q.pressure_dead_band);
+                        let error: [f64; CYLINDERS] = std::array::from_fn(|k| {
+                            let relative = if counted[k] && mean.abs() > 1.0 { (values[k] - mean) / mean } else { 0.0 };
+                            if relative.abs() > dead_band { relative } else { 0.0 }
+                        });
+                        if error.iter().any(|&e| e != 0.0) {
+                            let spread = coefficient_of_variation(&values, &counted);
+                            self.pressure_loop.step(&error, spread, &counted, &active, &s);
+                        }
+                    }
+                } else if !(valid && steady) {
+                    self.imep.take_means();
+                }
+                self.pressure_loop.ratio
+            }
+            _ => [1.0; CYLINDERS],
+        };
+        let shutdown = monitoring && self.misfire.shutdown;
+        let ratio = if shutdown { [0.0; CYLINDERS] } else { ratio };
+        let status: [i32; CYLINDERS] = std::array::from_fn(|k| {
+            if !monitoring {
+                0
+            } else if self.misfire.misfiring[k] {
+                2
+            } else if self.sensors.failed[k] {
+                1
+            } else {
+                0
+            }
+        });
+        v.reals_mut(p.fuel_ratio).copy_from_slice(&ratio);
+        v.integers_mut(p.cylinder_status).copy_from_slice(&status);
+        v.set_boolean(p.alarm, monitoring && self.misfire.alarm);
+        v.set_boolean(p.shutdown, shutdown);
+        v.set_real(p.speed_cv, self.speed.cv);
+        ratio
     }
 }
 

@@ -107,7 +107,9 @@ pub struct Plant {
     /// so one `sin_cos` of the shaft angle per step gives every cylinder's by angle differences
     pub phase: [f64; CYLINDERS],
     pub phase_sin_cos: [[f64; 2]; CYLINDERS],
-    pub previous_timing_angle: [f64; CYLINDERS],
+    /// pilot, main and post injection not yet started this cycle (armed at inlet closing, so a
+    /// start of injection that moves while the crank passes it still fires exactly once)
+    pub injection_armed: [[bool; CYLINDERS]; 3],
     pub sums: [CycleSums; CYLINDERS],
     /// sums of the last completed cycle, kept for the energy-balance check
     pub last_sums: [CycleSums; CYLINDERS],
@@ -188,7 +190,7 @@ impl Plant {
             previous_local_angle: [0.0; CYLINDERS],
             phase: [f64::NAN; CYLINDERS],
             phase_sin_cos: [[0.0; 2]; CYLINDERS],
-            previous_timing_angle: [0.0; CYLINDERS],
+            injection_armed: [[false; CYLINDERS]; 3],
             sums: [CycleSums::default(); CYLINDERS],
             last_sums: [CycleSums::default(); CYLINDERS],
             results: CycleResults {
@@ -227,7 +229,12 @@ impl Plant {
             plant.energy[k] = plant.mass[k] * gas::internal_energy(t_receiver, x);
             plant.burned[k] = plant.mass[k] * x;
             plant.previous_local_angle[k] = theta;
-            plant.previous_timing_angle[k] = timing_angle(0.0, k);
+            // armed before TDC: in the first cycle of a warm start a cylinder whose start of
+            // injection already passed injects at once (a few degrees late, once)
+            let armed = timing_angle(0.0, k) < 0.0;
+            for i in 0..3 {
+                plant.injection_armed[i][k] = armed;
+            }
             plant.sums[k].energy_at_start = plant.energy[k];
             plant.sums[k].mass_at_start = plant.mass[k];
         }
@@ -472,14 +479,13 @@ impl Plant {
         c: &Commands,
     ) -> InCylinder {
         let timing = timing_angle(crank_angle, k);
-        let previous_timing = self.previous_timing_angle[k];
         for i in 0..3 {
             let start = -c.soi[i][k];
-            if previous_timing < start && timing >= start && timing - previous_timing < PI {
+            if self.injection_armed[i][k] && timing >= start && timing < start + PI {
+                self.injection_armed[i][k] = false;
                 self.injection_remaining[i][k] = (c.duration[i][k] - fuel_system::DEAD_TIME).max(0.0);
             }
         }
-        self.previous_timing_angle[k] = timing;
         let mut injected = 0.0;
         let mut spray_velocity = 0.0;
         if self.injection_remaining.iter().any(|r| r[k] > 0.0) {
@@ -574,6 +580,9 @@ impl Plant {
         // fuel not burned by inlet closing is dropped with the old combustion state (it left
         // unburned); the energy balance counts burned fuel only
         self.combustion[k] = CombustionState::default();
+        for armed in &mut self.injection_armed {
+            armed[k] = true;
+        }
         self.fuel_factor[k] = (1.0 + cyclic_variation * self.random.next()).max(0.0);
         self.charge_factor[k] = (1.0 + 0.5 * cyclic_variation * self.random.next()).max(0.0);
     }

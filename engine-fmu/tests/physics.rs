@@ -183,3 +183,28 @@ fn a_tdc_offset_shifts_the_pressure_trace_by_that_angle() {
     // resolution: one integration step of 0.5° CA
     assert!((shift - 3.0 * DEG).abs() <= 0.6 * DEG, "peak moved by {} deg", shift / DEG);
 }
+
+#[test]
+fn a_start_of_injection_that_moves_across_the_crank_angle_still_fires_once() {
+    // the ECU's map interpolation can move the main start by a hair either side of the crank's
+    // position between two steps: the injection must fire exactly once per cycle regardless
+    let (mut plant, mut c) = driven(1.8);
+    c.soi = [[0.0; 20]; 3];
+    c.duration = [[0.0; 20], [1.8e-3; 20], [0.0; 20]];
+    let mut t = 0.0;
+    let mut flip = false;
+    while t < 0.6 {
+        flip = !flip;
+        c.soi[1] = [if flip { 1e-4 } else { -1e-4 }; 20];
+        let dt = plant.step_size();
+        plant.advance(dt, &c);
+        t += dt;
+    }
+    let fuel = &plant.results.fuel_mass;
+    let mean = fuel.iter().sum::<f64>() / 20.0;
+    assert!(mean > 1e-4, "{mean}");
+    // one injection of the same pulse per cylinder: no cylinder missed (0) or doubled (2x)
+    for (k, f) in fuel.iter().enumerate() {
+        assert!((f / mean - 1.0).abs() < 0.05, "cylinder {k}: {f} vs mean {mean}");
+    }
+}

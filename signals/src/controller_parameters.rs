@@ -1,5 +1,6 @@
 //! The CUC controller's parameters: thresholds, limits, gains and table values, each with its
-//! documented default (the calibration for the CHD622V20 plant at 1500 r/min).
+//! documented default (the calibration for the CHD622V20 plant at 1500 r/min), grouped by the
+//! controller function (paper Figure 12) that uses them.
 
 use crate::interface::{InterfaceBuilder, Port};
 use crate::signal::{Causality, Signal};
@@ -130,6 +131,123 @@ pub const RAIL_GAIN: Signal =
 pub const RAIL_INTEGRAL_TIME: Signal =
     Signal::real("rail_integral_time", SECOND, 0.3, "Rail-pressure loop integral time").range(1e-3, 100.0);
 
+// ---- instantaneous-speed analysis --------------------------------------------------------------
+
+pub const ACCELERATION_WINDOW_OFFSET: Signal = Signal::real(
+    "acceleration_window_offset",
+    RADIAN,
+    10.0 * DEG,
+    "Start of each cylinder's angular-acceleration window after its firing TDC",
+)
+.range(0.0, 36.0 * DEG);
+pub const ACCELERATION_WINDOW_LENGTH: Signal = Signal::real(
+    "acceleration_window_length",
+    RADIAN,
+    20.0 * DEG,
+    "Length of each cylinder's angular-acceleration window",
+)
+.range(1.0 * DEG, 36.0 * DEG);
+pub const SPEED_CV_BAND: Signal = Signal::real(
+    "speed_cv_band",
+    ONE,
+    0.02,
+    "Band of speed_cv: non-uniformity beyond it starts the fuel compensation",
+)
+.range(0.0, 10.0);
+pub const REGULATION_BAND: Signal = Signal::real(
+    "regulation_band",
+    ONE,
+    0.01,
+    "Relative speed deviation from the governor's reference beyond which compensation is held off",
+)
+.range(0.0, 1.0);
+
+// ---- exhaust-temperature analysis and misfire -------------------------------------------------
+
+pub const EXHAUST_VALID_DELAY: Signal = Signal::real(
+    "exhaust_valid_delay",
+    SECOND,
+    10.0,
+    "Running time after the start (or a warm start) before exhaust temperatures are used",
+)
+.range(0.0, 3600.0);
+pub const SENSOR_MINIMUM: Signal =
+    Signal::real("sensor_minimum", KELVIN, 100.0, "Lowest plausible exhaust thermocouple reading").range(0.0, 2000.0);
+pub const SENSOR_MAXIMUM: Signal =
+    Signal::real("sensor_maximum", KELVIN, 1400.0, "Highest plausible exhaust thermocouple reading").range(0.0, 2000.0);
+pub const MISFIRE_TEMPERATURE_DROP: Signal = Signal::real(
+    "misfire_temperature_drop",
+    KELVIN,
+    100.0,
+    "A cylinder reading this much below the mean of the others is misfiring",
+)
+.range(1.0, 1000.0);
+pub const MISFIRE_ALARM_LIMIT: Signal =
+    Signal::integer("misfire_alarm_limit", 1, "More misfiring cylinders than this raise alarm").range(0.0, 20.0);
+pub const MISFIRE_SHUTDOWN_LIMIT: Signal = Signal::integer(
+    "misfire_shutdown_limit",
+    4,
+    "More misfiring cylinders than this raise shutdown and stop all injection",
+)
+.range(0.0, 20.0);
+
+// ---- fuel compensation ------------------------------------------------------------------------
+
+pub const COMPENSATION_INTERVAL: Signal = Signal::real(
+    "compensation_interval",
+    SECOND,
+    8.0,
+    "Time between exhaust-temperature compensation steps (the thermocouples settle in between)",
+)
+.range(0.1, 3600.0);
+pub const COMPENSATION_GAIN: Signal = Signal::real(
+    "compensation_gain",
+    ONE,
+    0.7,
+    "Fraction of the estimated fuel error corrected per compensation step",
+)
+.range(0.0, 2.0);
+pub const COMPENSATION_MAX_STEP: Signal =
+    Signal::real("compensation_max_step", ONE, 0.03, "Largest change of a fuel ratio per step").range(0.0, 1.0);
+pub const COMPENSATION_MAX_DEVIATION: Signal =
+    Signal::real("compensation_max_deviation", ONE, 0.15, "Largest distance of a fuel ratio from 1").range(0.0, 1.0);
+pub const COMPENSATION_LIMIT: Signal = Signal::integer(
+    "compensation_limit",
+    10,
+    "Compensation counter: steps without improving uniformity after which adjusting stops",
+)
+.range(0.0, 10000.0);
+pub const TEMPERATURE_FUEL_SENSITIVITY: Signal = Signal::real(
+    "temperature_fuel_sensitivity",
+    ONE,
+    1.0,
+    "Relative exhaust temperature rise over the charge air per relative fuel change of one cylinder",
+)
+.range(0.05, 10.0);
+pub const TEMPERATURE_DEAD_BAND: Signal = Signal::real(
+    "temperature_dead_band",
+    KELVIN,
+    0.3,
+    "Exhaust temperature deviation below which a cylinder is not compensated",
+)
+.range(0.0, 100.0);
+pub const PRESSURE_INTERVAL: Signal =
+    Signal::real("pressure_interval", SECOND, 1.0, "Time between cylinder-pressure loop steps").range(0.01, 3600.0);
+pub const PRESSURE_GAIN: Signal = Signal::real(
+    "pressure_gain",
+    ONE,
+    0.7,
+    "Fraction of each cylinder's relative IMEP deviation corrected per pressure-loop step",
+)
+.range(0.0, 2.0);
+pub const PRESSURE_DEAD_BAND: Signal = Signal::real(
+    "pressure_dead_band",
+    ONE,
+    2e-4,
+    "Relative IMEP deviation below which a cylinder is not compensated",
+)
+.range(0.0, 1.0);
+
 /// Ports of the parameters in the controller's values.
 #[derive(Debug, Clone, Copy)]
 pub struct ParameterPorts {
@@ -157,6 +275,26 @@ pub struct ParameterPorts {
     pub injector_dead_time: Port,
     pub rail_gain: Port,
     pub rail_integral_time: Port,
+    pub acceleration_window_offset: Port,
+    pub acceleration_window_length: Port,
+    pub speed_cv_band: Port,
+    pub regulation_band: Port,
+    pub exhaust_valid_delay: Port,
+    pub sensor_minimum: Port,
+    pub sensor_maximum: Port,
+    pub misfire_temperature_drop: Port,
+    pub misfire_alarm_limit: Port,
+    pub misfire_shutdown_limit: Port,
+    pub compensation_interval: Port,
+    pub compensation_gain: Port,
+    pub compensation_max_step: Port,
+    pub compensation_max_deviation: Port,
+    pub compensation_limit: Port,
+    pub temperature_fuel_sensitivity: Port,
+    pub temperature_dead_band: Port,
+    pub pressure_interval: Port,
+    pub pressure_gain: Port,
+    pub pressure_dead_band: Port,
 }
 
 /// Adds every parameter (all tunable) to the controller's interface.
@@ -187,5 +325,25 @@ pub fn add_parameters(b: &mut InterfaceBuilder) -> ParameterPorts {
         injector_dead_time: add(INJECTOR_DEAD_TIME),
         rail_gain: add(RAIL_GAIN),
         rail_integral_time: add(RAIL_INTEGRAL_TIME),
+        acceleration_window_offset: add(ACCELERATION_WINDOW_OFFSET),
+        acceleration_window_length: add(ACCELERATION_WINDOW_LENGTH),
+        speed_cv_band: add(SPEED_CV_BAND),
+        regulation_band: add(REGULATION_BAND),
+        exhaust_valid_delay: add(EXHAUST_VALID_DELAY),
+        sensor_minimum: add(SENSOR_MINIMUM),
+        sensor_maximum: add(SENSOR_MAXIMUM),
+        misfire_temperature_drop: add(MISFIRE_TEMPERATURE_DROP),
+        misfire_alarm_limit: add(MISFIRE_ALARM_LIMIT),
+        misfire_shutdown_limit: add(MISFIRE_SHUTDOWN_LIMIT),
+        compensation_interval: add(COMPENSATION_INTERVAL),
+        compensation_gain: add(COMPENSATION_GAIN),
+        compensation_max_step: add(COMPENSATION_MAX_STEP),
+        compensation_max_deviation: add(COMPENSATION_MAX_DEVIATION),
+        compensation_limit: add(COMPENSATION_LIMIT),
+        temperature_fuel_sensitivity: add(TEMPERATURE_FUEL_SENSITIVITY),
+        temperature_dead_band: add(TEMPERATURE_DEAD_BAND),
+        pressure_interval: add(PRESSURE_INTERVAL),
+        pressure_gain: add(PRESSURE_GAIN),
+        pressure_dead_band: add(PRESSURE_DEAD_BAND),
     }
 }

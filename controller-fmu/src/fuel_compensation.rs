@@ -1,0 +1,201 @@
+//! Progressive per-cylinder fuel compensation (paper 3.4, Figures 15–17): a ratio per cylinder
+//! on the base quantity (1 none, 0 no injection), moved in steps that grow with the cylinder's
+//! deviation but stay bounded, spaced so the thermocouples settle between steps, and kept
+//! centred so the total fuel stays the governor's. A compensation counter stops adjusting when
+//! steps go on without improving uniformity (Figure 17).
+
+use serde::{Deserialize, Serialize};
+use signals::cylinders::CYLINDERS;
+
+/// A step counts as an improvement when the spread fell by at least this fraction.
+const IMPROVEMENT: f64 = 0.05;
+
+#[derive(Debug, Clone, Copy)]
+pub struct CompensationSettings {
+    /// time between steps, s
+    pub interval: f64,
+    /// fraction of the estimated correction applied per step
+    pub gain: f64,
+    /// largest change of a ratio per step
+    pub max_step: f64,
+    /// largest distance of a ratio from 1
+    pub max_deviation: f64,
+    /// steps without improvement after which adjusting stops
+    pub limit: i32,
+}
+
+/// Moves `ratio` of the `adjustable` cylinders against `relative_error` (each cylinder's
+/// relative excess of fuel, as estimated), bounded per step and in total, then re-centres the
+/// ratios of the `active` cylinders on 1 by moving the adjustable ones. Inactive cylinders get 0.
+pub fn equalize(
+    ratio: &mut [f64; CYLINDERS],
+    relative_error: &[f64; CYLINDERS],
+    adjustable: &[bool; CYLINDERS],
+    active: &[bool; CYLINDERS],
+    s: &CompensationSettings,
+) {
+    for k in 0..CYLINDERS {
+        if adjustable[k] && active[k] {
+            let step = (-s.gain * relative_error[k]).clamp(-s.max_step, s.max_step);
+            ratio[k] = (ratio[k] + step).clamp(1.0 - s.max_deviation, 1.0 + s.max_deviation);
+        }
+    }
+    let n_active = active.iter().filter(|&&a| a).count() as f64;
+    let movable: Vec<usize> = (0..CYLINDERS).filter(|&k| adjustable[k] && active[k]).collect();
+    if !movable.is_empty() {
+        let total: f64 = (0..CYLINDERS).filter(|&k| active[k]).map(|k| ratio[k]).sum();
+        let shift = (n_active - total) / movable.len() as f64;
+        for &k in &movable {
+            ratio[k] = (ratio[k] + shift).clamp(1.0 - s.max_deviation, 1.0 + s.max_deviation);
+        }
+    }
+    for k in 0..CYLINDERS {
+        if !active[k] {
+            ratio[k] = 0.0;
+        }
+    }
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct FuelCompensation {
+    pub ratio: [f64; CYLINDERS],
+    /// time of the next step (NaN until the loop first runs)
+    next_step: f64,
+    best_spread: f64,
+    without_improvement: i32,
+    pub steps: u32,
+    /// the compensation counter ran out: ratios are held
+    pub frozen: bool,
+}
+
+impl Default for FuelCompensation {
+    fn default() -> Self {
+        FuelCompensation {
+            ratio: [1.0; CYLINDERS],
+            next_step: f64::NAN,
+            best_spread: f64::INFINITY,
+            without_improvement: 0,
+            steps: 0,
+            frozen: false,
+        }
+    }
+}
+
+impl FuelCompensation {
+    /// Whether a step is due at `time` (the first call only starts the clock); while the loop is
+    /// held (`running` false) the clock restarts, so a step follows a settled interval.
+    pub fn due(&mut self, time: f64, running: bool, s: &CompensationSettings) -> bool {
+        if !running || self.frozen {
+            self.next_step = f64::NAN;
+            return false;
+        }
+        if self.next_step.is_nan() {
+            self.next_step = time + s.interval;
+            return false;
+        }
+        if time + 1e-12 >= self.next_step {
+            self.next_step = time + s.interval;
+            return true;
+        }
+        false
+    }
+
+    /// One compensation step; `spread` is the uniformity measure (lower is better) the counter
+    /// judges progress by. Returns whether the counter has now stopped the loop.
+    pub fn step(
+        &mut self,
+        relative_error: &[f64; CYLINDERS],
+        spread: f64,
+        adjustable: &[bool; CYLINDERS],
+        active: &[bool; CYLINDERS],
+        s: &CompensationSettings,
+    ) -> bool {
+        if spread < self.best_spread * (1.0 - IMPROVEMENT) {
+            self.best_spread = spread;
+            self.without_improvement = 0;
+        } else {
+            self.without_improvement += 1;
+            if self.without_improvement > s.limit {
+                self.frozen = true;
+                return true;
+            }
+        }
+        equalize(&mut self.ratio, relative_error, adjustable, active, s);
+        self.steps += 1;
+        false
+    }
+
+    /// Shielded cylinders keep ratio 0 even while the loop does not step.
+    pub fn shield(&mut self, active: &[bool; CYLINDERS], s: &CompensationSettings) {
+        if (0..CYLINDERS).any(|k| !active[k] && self.ratio[k] != 0.0) {
+            equalize(&mut self.ratio, &[0.0; CYLINDERS], &[true; CYLINDERS], active, s);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn settings() -> CompensationSettings {
+        CompensationSettings { interval: 8.0, gain: 0.7, max_step: 0.03, max_deviation: 0.15, limit: 3 }
+    }
+
+    #[test]
+    fn steps_are_bounded_and_ratios_stay_centred() {
+        let mut ratio = [1.0; CYLINDERS];
+        let mut error = [0.0; CYLINDERS];
+        error[0] = 0.2; // far too much fuel: one bounded step down
+        error[1] = -0.01;
+        equalize(&mut ratio, &error, &[true; CYLINDERS], &[true; CYLINDERS], &settings());
+        let mean: f64 = ratio.iter().sum::<f64>() / CYLINDERS as f64;
+        assert!((mean - 1.0).abs() < 1e-12);
+        let shift = (0.03 - 0.007) / 20.0;
+        assert!((ratio[0] - (1.0 - 0.03 + shift)).abs() < 1e-12, "{}", ratio[0]);
+        assert!((ratio[1] - (1.0 + 0.007 + shift)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_held_cylinder_keeps_its_ratio_and_a_shielded_one_gets_zero() {
+        let mut ratio = [1.0; CYLINDERS];
+        ratio[4] = 1.05;
+        let mut adjustable = [true; CYLINDERS];
+        adjustable[4] = false; // failed sensor: held
+        let mut active = [true; CYLINDERS];
+        active[9] = false; // misfire: shielded
+        let mut error = [0.0; CYLINDERS];
+        error[4] = 0.5; // a failed sensor's nonsense must not move it
+        equalize(&mut ratio, &error, &adjustable, &active, &settings());
+        assert_eq!(ratio[4], 1.05);
+        assert_eq!(ratio[9], 0.0);
+        let total: f64 = ratio.iter().sum();
+        assert!((total - 19.0).abs() < 1e-12, "{total}");
+    }
+
+    #[test]
+    fn the_counter_stops_a_loop_that_does_not_improve() {
+        let s = settings();
+        let mut c = FuelCompensation::default();
+        let error = [0.0; CYLINDERS];
+        assert!(!c.step(&error, 10.0, &[true; CYLINDERS], &[true; CYLINDERS], &s));
+        for i in 0..s.limit {
+            assert!(!c.step(&error, 10.0, &[true; CYLINDERS], &[true; CYLINDERS], &s), "step {i}");
+        }
+        assert!(c.step(&error, 10.0, &[true; CYLINDERS], &[true; CYLINDERS], &s));
+        assert!(c.frozen);
+        assert!(!c.due(100.0, true, &s));
+    }
+
+    #[test]
+    fn steps_wait_a_full_interval_after_the_loop_is_released() {
+        let s = settings();
+        let mut c = FuelCompensation::default();
+        assert!(!c.due(0.0, true, &s));
+        assert!(!c.due(7.9, true, &s));
+        assert!(c.due(8.0, true, &s));
+        assert!(!c.due(9.0, false, &s)); // held: the clock restarts
+        assert!(!c.due(9.1, true, &s));
+        assert!(!c.due(17.0, true, &s));
+        assert!(c.due(17.1, true, &s));
+    }
+}
