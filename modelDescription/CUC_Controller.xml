@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{082d6a7c-14fa-7047-451c-74c2fbf854b8}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{e5c90954-f0e9-a884-4174-a5b5a5a11437}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -932,11 +932,11 @@
     <ScalarVariable name="temperature_dead_band" valueReference="290" description="Exhaust temperature deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" min="0.0" max="100.0" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_interval" valueReference="291" description="Time between cylinder-pressure loop steps" causality="parameter" variability="tunable">
-      <Real unit="s" displayUnit="ms" min="0.01" max="3600.0" start="1.0"/>
+    <ScalarVariable name="pressure_interval" valueReference="291" description="Time between cylinder-pressure loop steps (IMEP averaged in between)" causality="parameter" variability="tunable">
+      <Real unit="s" displayUnit="ms" min="0.01" max="3600.0" start="4.0"/>
     </ScalarVariable>
     <ScalarVariable name="pressure_gain" valueReference="292" description="Fraction of each cylinder&apos;s relative IMEP deviation corrected per pressure-loop step" causality="parameter" variability="tunable">
-      <Real unit="1" displayUnit="%" min="0.0" max="2.0" start="0.7"/>
+      <Real unit="1" displayUnit="%" min="0.0" max="2.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="pressure_dead_band" valueReference="293" description="Relative IMEP deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.0002"/>

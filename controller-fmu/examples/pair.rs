@@ -54,10 +54,23 @@ fn main() {
     if std::env::var("UNIFORM").is_ok() {
         ev.reals_mut(ep.injector_deviation).fill(0.0);
     }
+    if let Ok(d) = std::env::var("DEV") {
+        // DEV=K@VALUE sets injector_deviation[K] (0-based)
+        let (k, value) = d.split_once('@').expect("K@VALUE");
+        ev.reals_mut(ep.injector_deviation)[k.parse::<usize>().expect("index")] = value.parse().expect("number");
+    }
     if let Some(variation) = std::env::var("VARIATION").ok().and_then(|s| s.parse().ok()) {
         ev.set_real(ep.cyclic_variation, variation);
     }
     cv.set_boolean(cp.start_request, true);
+    // SET=name=value,name=value overrides controller Real parameters by name
+    if let Ok(list) = std::env::var("SET") {
+        for item in list.split(',') {
+            let (name, value) = item.split_once('=').expect("name=value");
+            let variable = controller_interface.by_name(name).expect("a controller variable");
+            cv.real[variable.slot] = value.parse().expect("number");
+        }
+    }
     let strategy: i32 = std::env::var("STRATEGY").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
     cv.integers_mut(cp.strategy)[0] = strategy;
     let event = |name: &str| -> Option<Vec<f64>> {
@@ -65,7 +78,10 @@ fn main() {
     };
     let dead = event("DEAD");
     let fault = event("FAULT");
+    let load_step = event("LOAD_STEP");
     let mut imep_sum = [0.0; 20];
+    let mut fuel_sum = [0.0; 20];
+    let mut fuel_count = 0.0;
     let mut imep_count = 0.0;
     let mut engine = EngineModel::instantiate(&ev);
     let mut controller = ControllerModel::instantiate(&cv);
@@ -82,6 +98,11 @@ fn main() {
         let t = n as f64 * step;
         copy(&to_engine, &cv, &mut ev);
         ev.set_real(ep.load_torque, load_fraction * rated_torque * (t / 4.0).min(1.0));
+        if let Some(l) = &load_step {
+            // LOAD_STEP=FROM@TO@T: FROM (ramped in) until T, then TO at once (fractions of rated)
+            let fraction = if t < l[2] { l[0] * (t / 4.0).min(1.0) } else { l[1] };
+            ev.set_real(ep.load_torque, fraction * rated_torque);
+        }
         if let Some(d) = &dead {
             if t >= d[1] {
                 ev.reals_mut(ep.injector_deviation)[d[0] as usize] = -1.0;
@@ -110,7 +131,9 @@ fn main() {
         }
         for k in 0..20 {
             imep_sum[k] += ev.reals(ep.imep)[k];
+            fuel_sum[k] += ev.reals(ep.fuel_mass)[k];
         }
+        fuel_count += 1.0;
         imep_count += 1.0;
         if time >= next_print - 1e-9 {
             next_print += print_interval;
@@ -161,8 +184,8 @@ fn main() {
                 signals::cylinders::cylinder_name(k),
                 ev.reals(ep.injector_deviation)[k],
                 cv.reals(cp.fuel_ratio)[k],
-                ev.reals(ep.fuel_mass)[k] * 1e6,
-                ev.reals(ep.imep)[k] / 1e5,
+                fuel_sum[k] / fuel_count * 1e6,
+                imep_sum[k] / imep_count.max(1.0) / 1e5,
                 ev.reals(ep.exhaust_temperature_sensor)[k],
                 ev.reals(ep.exhaust_gas_temperature)[k],
             );

@@ -232,11 +232,11 @@ pub const TEMPERATURE_DEAD_BAND: Signal = Signal::real(
 )
 .range(0.0, 100.0);
 pub const PRESSURE_INTERVAL: Signal =
-    Signal::real("pressure_interval", SECOND, 1.0, "Time between cylinder-pressure loop steps").range(0.01, 3600.0);
+    Signal::real("pressure_interval", SECOND, 4.0, "Time between cylinder-pressure loop steps (IMEP averaged in between)").range(0.01, 3600.0);
 pub const PRESSURE_GAIN: Signal = Signal::real(
     "pressure_gain",
     ONE,
-    0.7,
+    0.5,
     "Fraction of each cylinder's relative IMEP deviation corrected per pressure-loop step",
 )
 .range(0.0, 2.0);

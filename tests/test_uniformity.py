@@ -1,0 +1,124 @@
+"""The controller's uniformity functions in closed loop with the plant, through fmpy on the
+packed FMUs at a 1 ms communication step, from a warm start with the default injector spread
+and cyclic variation. CV of IMEP is the spread across cylinders of each cylinder's IMEP
+averaged over the last 10 s (the paper's evaluation)."""
+
+import numpy as np
+import pytest
+
+from pair import RATED_TORQUE, RPM, Pair
+
+IMEP = [f"imep[{k}]" for k in range(1, 21)]
+STATUS = [f"cylinder_status[{k}]" for k in range(1, 21)]
+RATIO = [f"fuel_ratio[{k}]" for k in range(1, 21)]
+
+
+def run(engine, controller, load, strategy, seconds=60.0, events=(), record=(), engine_values=None):
+    """Runs the pair at `load` with `strategy`; `events` are (time, engine variable, value).
+    Returns the recording of the last 10 s (IMEP) and of `record` over the whole run."""
+    pair = Pair(engine, controller, engine_values=engine_values, controller_values={"strategy": strategy}, step=1e-3)
+    pair.load = lambda t: load * RATED_TORQUE * min(t / 4.0, 1.0)
+    traces = {}
+    try:
+        t = 0.0
+        for at, name, value in sorted(events) + [(seconds - 10.0, None, None)]:
+            chunk = pair.run(at - t, record=list(record), every=50)
+            for key, values in chunk.items():
+                traces[key] = np.concatenate([traces.get(key, np.zeros(0)), values])
+            t = at
+            if name is not None:
+                pair.engine.set(name, value)
+        last = pair.run(seconds - t, record=IMEP + list(record), every=5)
+    finally:
+        pair.free()
+    for key in record:
+        traces[key] = np.concatenate([traces.get(key, np.zeros(0)), last[key]])
+    traces["time"] = np.concatenate([traces.get("time", np.zeros(0)), last["time"]])
+    means = np.array([last[name].mean() for name in IMEP])
+    return means.std() / means.mean(), traces
+
+
+@pytest.fixture(scope="module")
+def cv(engine, controller):
+    results = {}
+
+    def get(load, strategy):
+        if (load, strategy) not in results:
+            results[(load, strategy)] = run(engine, controller, load, strategy)[0]
+        return results[(load, strategy)]
+
+    return get
+
+
+@pytest.mark.parametrize("load", [0.25, 1.0])
+def test_pressure_loop_removes_nine_tenths_of_the_spread(cv, load):
+    open_loop, closed = cv(load, 0), cv(load, 2)
+    assert open_loop > 0.01, "the default injector spread gives an IMEP spread above 1 %"
+    assert closed < 0.1 * open_loop, f"{closed:.4%} vs open loop {open_loop:.4%}"
+
+
+def test_exhaust_temperature_loop_at_25_percent_load_removes_most_of_the_spread(cv):
+    open_loop, closed = cv(0.25, 0), cv(0.25, 1)
+    assert closed < 0.15 * open_loop, f"{closed:.4%} vs open loop {open_loop:.4%}"
+    # and it ends close to the pressure loop (issue 4: within 0.5 percentage points)
+    assert closed - cv(0.25, 2) < 0.005
+
+
+def test_exhaust_temperature_loop_at_rated_load_halves_the_spread_at_least(cv):
+    # the issue asks for 90 %; at rated the loop reaches about 75 % (see README, open issue 4)
+    open_loop, closed = cv(1.0, 0), cv(1.0, 1)
+    assert closed < 0.5 * open_loop, f"{closed:.4%} vs open loop {open_loop:.4%}"
+    assert closed - cv(1.0, 2) < 0.005
+
+
+@pytest.mark.parametrize("load, seed", [(1.0, 1), (0.25, 7)])
+def test_a_dead_injector_is_flagged_shielded_and_the_speed_held(engine, controller, load, seed):
+    dead = 6  # A7
+    _, d = run(
+        engine,
+        controller,
+        load,
+        1,
+        seconds=45.0,
+        events=[(25.0, f"injector_deviation[{dead + 1}]", -1.0)],
+        record=STATUS + RATIO + ["engine_speed", "alarm", "shutdown"],
+        engine_values={"seed": seed},
+    )
+    t = d["time"]
+    before = t < 25.0
+    flagged = d[f"cylinder_status[{dead + 1}]"] == 2
+    assert not flagged[before].any()
+    first = t[np.argmax(flagged)]
+    assert flagged.any() and first - 25.0 < 10.0, f"flagged at {first}"
+    assert (d[f"fuel_ratio[{dead + 1}]"][t > first + 0.1] == 0.0).all(), "shielded: no injection"
+    for k in range(1, 21):
+        if k != dead + 1:
+            assert (d[f"cylinder_status[{k}]"] == 0).all(), f"cylinder {k} flagged too"
+    assert not d["shutdown"].any() and not d["alarm"].any(), "one misfire is within the alarm limit"
+    late = t > 35.0
+    speed = d["engine_speed"][late] / RPM
+    assert np.abs(speed - 1500.0).max() < 15.0, (speed.min(), speed.max())
+
+
+@pytest.mark.parametrize("fault", [1, 2])
+def test_a_failed_thermocouple_is_status_1_and_pushes_no_ratio(engine, controller, fault):
+    sensor = 13  # B3
+    _, d = run(
+        engine,
+        controller,
+        0.75,
+        1,
+        seconds=50.0,
+        events=[(12.0, f"thermocouple_fault[{sensor}]", fault)],
+        record=STATUS + RATIO,
+    )
+    t = d["time"]
+    status = d[f"cylinder_status[{sensor}]"]
+    assert (status[t > 12.1] == 1).all(), "failed sensor reported from the first reading out of range"
+    assert not (status == 2).any(), "a failed sensor is no misfire"
+    ratio = d[f"fuel_ratio[{sensor}]"]
+    # held where it was when the sensor failed (it only follows the centring of the others)
+    assert np.abs(ratio[t > 12.1] - 1.0).max() < 0.01, (ratio.min(), ratio.max())
+    for k in range(1, 21):
+        if k != sensor:
+            assert not (d[f"cylinder_status[{k}]"] > 0).any(), f"cylinder {k} flagged"
