@@ -1,0 +1,144 @@
+//! Benchmark of the packed FMUs through the native master (`scripts/bench` runs it and adds the
+//! fmpy figure): real-time factors of the engine alone and of the pair, at rated load and at
+//! idle, how cost grows with the simulated time, and the memory of one engine instance.
+//! Prints a table and, as its last line, one JSON object. Never a pass/fail test.
+//!
+//! `cargo run --release -p cuc-master --bin bench -- [DIST_DIR] [REPEATS]`
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use cuc_master::coupling::{Pair, Slave};
+
+const RPM: f64 = std::f64::consts::PI / 30.0;
+const RATED_TORQUE: f64 = 22_920.0;
+
+struct Setup {
+    load: f64,
+    speed: f64,
+    strategy: i32,
+}
+
+/// A pair settled at the operating point (load ramped in over 4 s, 8 s at 1 ms), then at `step`.
+fn settled(dist: &Path, setup: &Setup, step: f64) -> Result<Pair, String> {
+    let engine = Slave::load(&dist.join("CHD622V20_Engine.fmu"), "engine")?;
+    let controller = Slave::load(&dist.join("CUC_Controller.fmu"), "controller")?;
+    let mut pair = Pair::new(engine, controller, 1e-3);
+    pair.initialize(
+        &[("initial_speed".into(), setup.speed)],
+        &[("start_request".into(), 1.0), ("strategy".into(), setup.strategy as f64), ("speed_setpoint".into(), setup.speed)],
+    )?;
+    while pair.time() < 8.0 - 1e-9 {
+        let t = pair.time();
+        pair.engine.set("load_torque", setup.load * (t / 4.0).min(1.0))?;
+        pair.step()?;
+    }
+    pair.engine.set("load_torque", setup.load)?;
+    pair.set_step(step);
+    Ok(pair)
+}
+
+/// Wall time per simulated second of `seconds` run after settling; the engine alone (commands
+/// held) or the pair.
+fn real_time_factor(dist: &Path, setup: &Setup, step: f64, seconds: f64, engine_only: bool) -> Result<f64, String> {
+    let mut pair = settled(dist, setup, step)?;
+    let steps = (seconds / step).round() as u64;
+    let start = Instant::now();
+    for _ in 0..steps {
+        if engine_only {
+            pair.step_engine()?;
+        } else {
+            pair.step()?;
+        }
+    }
+    Ok(start.elapsed().as_secs_f64() / seconds)
+}
+
+fn median(mut values: Vec<f64>) -> f64 {
+    values.sort_by(f64::total_cmp);
+    values[values.len() / 2]
+}
+
+fn repeated(repeats: usize, mut f: impl FnMut() -> Result<f64, String>) -> Result<f64, String> {
+    let mut values = Vec::with_capacity(repeats);
+    for _ in 0..repeats {
+        values.push(f()?);
+    }
+    Ok(median(values))
+}
+
+/// Resident memory of this process, MB (Linux /proc).
+fn resident_mb() -> f64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmRSS:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
+        .map(|kb| kb / 1024.0)
+        .unwrap_or(f64::NAN)
+}
+
+/// Memory one more initialized and stepped engine instance adds (mean of 10).
+fn memory_per_engine(dist: &Path) -> Result<f64, String> {
+    let path = dist.join("CHD622V20_Engine.fmu");
+    // the first instance also maps the library: leave it out of the figure
+    let mut first = Slave::load(&path, "first")?;
+    first.initialize(0.0, &[])?;
+    first.do_step(0.0, 1e-3)?;
+    let before = resident_mb();
+    let mut engines = Vec::new();
+    for i in 0..10 {
+        let mut e = Slave::load(&path, &format!("engine{i}"))?;
+        e.initialize(0.0, &[])?;
+        e.do_step(0.0, 1e-3)?;
+        engines.push(e);
+    }
+    let after = resident_mb();
+    drop(engines);
+    Ok((after - before) / 10.0)
+}
+
+fn run() -> Result<(), String> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let dist = args
+        .first()
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../dist"));
+    let repeats: usize = args.get(1).map(|r| r.parse().map_err(|_| "REPEATS must be a number".to_string())).transpose()?.unwrap_or(3);
+    let rated = Setup { load: RATED_TORQUE, speed: 1500.0 * RPM, strategy: 1 };
+    let idle = Setup { load: 0.0, speed: 600.0 * RPM, strategy: 1 };
+    let engine_rtf = repeated(repeats, || real_time_factor(&dist, &rated, 1e-4, 10.0, true))?;
+    let pair_rtf = repeated(repeats, || real_time_factor(&dist, &rated, 1e-4, 10.0, false))?;
+    let idle_rtf = repeated(repeats, || real_time_factor(&dist, &idle, 1e-4, 10.0, true))?;
+    let scaling = repeated(repeats, || {
+        let long = real_time_factor(&dist, &rated, 1e-4, 20.0, true)? * 20.0;
+        let short = real_time_factor(&dist, &rated, 1e-4, 5.0, true)? * 5.0;
+        Ok(long / short)
+    })?;
+    let memory = memory_per_engine(&dist)?;
+    println!("| benchmark (median of {repeats}) | value |");
+    println!("|---|---|");
+    println!("| engine alone, rated, step 1e-4 s: wall / simulated time | {engine_rtf:.4} |");
+    println!("| pair (native master, strategy 1), rated, step 1e-4 s | {pair_rtf:.4} |");
+    println!("| engine alone, idle 600 r/min, step 1e-4 s | {idle_rtf:.4} |");
+    println!("| wall time of 20 s over 5 s (linear: 4) | {scaling:.3} |");
+    println!("| resident memory per engine instance, MB | {memory:.2} |");
+    println!(
+        "{}",
+        serde_json::json!({
+            "engine_rtf": engine_rtf,
+            "pair_native_rtf": pair_rtf,
+            "engine_rtf_idle": idle_rtf,
+            "scaling_20s_over_5s": scaling,
+            "peak_rss_mb_per_engine": memory,
+        })
+    );
+    Ok(())
+}
+
+fn main() {
+    if let Err(message) = run() {
+        eprintln!("bench: {message}");
+        std::process::exit(1);
+    }
+}
