@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CHD622V20_Engine" guid="{9c4b3f27-cd74-7497-541d-6430e5ffbd16}" description="Crank-angle-resolved model of the CHD622V20 20-cylinder marine high-speed common-rail diesel engine" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CHD622V20_Engine" guid="{ee9067ff-91db-c9eb-eb49-46cbe43052dc}" description="Crank-angle-resolved model of the CHD622V20 20-cylinder marine high-speed common-rail diesel engine" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CHD622V20_Engine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -793,8 +793,8 @@
     <ScalarVariable name="engine_inertia" valueReference="245" description="Rotational inertia of crank train and flywheel" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="1.0" max="1000.0" start="32.0"/>
     </ScalarVariable>
-    <ScalarVariable name="load_inertia" valueReference="246" description="Rotational inertia of the driven machine coupled to the flywheel" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0" max="10000.0" start="40.0"/>
+    <ScalarVariable name="load_inertia" valueReference="246" description="Rotational inertia of the driven machine coupled to the flywheel (default: a 3.6 MW, 1500 r/min generator rotor, H about 0.55 s)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0.0" max="10000.0" start="200.0"/>
     </ScalarVariable>
     <ScalarVariable name="imep[1]" valueReference="247" description="Indicated mean effective pressure of the last completed cycle of cylinder A1" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{e5c90954-f0e9-a884-4174-a5b5a5a11437}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{b2b83e3d-3dd4-e39f-0030-448b51f41b98}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -756,13 +756,13 @@
       <Real unit="rad/s2" min="0.1" max="1000.0" start="10.471975511965976"/>
     </ScalarVariable>
     <ScalarVariable name="start_fuel" valueReference="232" description="Fuel per cylinder and cycle while starting" causality="parameter" variability="tunable">
-      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0015" start="0.0001"/>
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.0015" start="0.00015"/>
     </ScalarVariable>
     <ScalarVariable name="governor_gain" valueReference="233" description="Governor proportional gain: fuel per cylinder and cycle per unit of relative speed error" causality="parameter" variability="tunable">
-      <Real unit="kg" displayUnit="mg" min="0.0" max="0.1" start="0.004"/>
+      <Real unit="kg" displayUnit="mg" min="0.0" max="0.1" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="governor_integral_time" valueReference="234" description="Governor integral time" causality="parameter" variability="tunable">
-      <Real unit="s" displayUnit="ms" min="0.001" max="100.0" start="0.5"/>
+      <Real unit="s" displayUnit="ms" min="0.001" max="100.0" start="0.8"/>
     </ScalarVariable>
     <ScalarVariable name="governor_derivative_time" valueReference="235" description="Governor derivative time (on the measured speed)" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0.0" max="10.0" start="0.02"/>

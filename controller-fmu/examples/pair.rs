@@ -71,6 +71,14 @@ fn main() {
             cv.real[variable.slot] = value.parse().expect("number");
         }
     }
+    // ESET=name=value,... overrides engine Real parameters by name (before initialization)
+    if let Ok(list) = std::env::var("ESET") {
+        for item in list.split(',') {
+            let (name, value) = item.split_once('=').expect("name=value");
+            let variable = engine_interface.by_name(name).expect("an engine variable");
+            ev.real[variable.slot] = value.parse().expect("number");
+        }
+    }
     let strategy: i32 = std::env::var("STRATEGY").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
     cv.integers_mut(cp.strategy)[0] = strategy;
     let event = |name: &str| -> Option<Vec<f64>> {

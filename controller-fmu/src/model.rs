@@ -123,7 +123,8 @@ impl ControllerModel {
         let inputs = GovernorInputs {
             time,
             step,
-            speed: v.real(p.engine_speed),
+            // the instantaneous speed: its firing ripple is tiny, the cycle mean lags by 40 ms
+            speed: v.real(p.crank_speed),
             start_request: v.boolean(p.start_request),
             speed_setpoint: v.real(p.speed_setpoint),
             boost_pressure: v.real(p.boost_pressure),

@@ -23,8 +23,9 @@ pub const WASTE_GATE_AREA: f64 = 0.7e-3;
 const PEAK_TURBINE_EFFICIENCY: f64 = 0.78;
 const BEST_BLADE_SPEED_RATIO: f64 = 0.7;
 const TURBINE_DIAMETER: f64 = 0.30;
-/// Shaft: rotor inertia, kg m²; bearing loss, W/(rad/s)².
-pub const ROTOR_INERTIA: f64 = 0.06;
+/// Shaft: rotor inertia, kg m² (set for a turbocharger lag of about a second from light to
+/// half load, which the load-acceptance rules assume of a genset engine); bearing loss, W/(rad/s)².
+pub const ROTOR_INERTIA: f64 = 0.03;
 const BEARING_LOSS: f64 = 2.0e-4;
 const CP_AIR: f64 = 1005.0;
 const KAPPA_AIR: f64 = 1.4;

@@ -39,16 +39,16 @@ pub const SPEED_RAMP_RATE: Signal = Signal::real(
 )
 .range(0.1, 1000.0);
 pub const START_FUEL: Signal =
-    Signal::real("start_fuel", KILOGRAM, 0.10e-3, "Fuel per cylinder and cycle while starting").range(0.0, 1.5e-3);
+    Signal::real("start_fuel", KILOGRAM, 0.15e-3, "Fuel per cylinder and cycle while starting").range(0.0, 1.5e-3);
 pub const GOVERNOR_GAIN: Signal = Signal::real(
     "governor_gain",
     KILOGRAM,
-    4.0e-3,
+    10.0e-3,
     "Governor proportional gain: fuel per cylinder and cycle per unit of relative speed error",
 )
 .range(0.0, 0.1);
 pub const GOVERNOR_INTEGRAL_TIME: Signal =
-    Signal::real("governor_integral_time", SECOND, 0.5, "Governor integral time").range(1e-3, 100.0);
+    Signal::real("governor_integral_time", SECOND, 0.8, "Governor integral time").range(1e-3, 100.0);
 pub const GOVERNOR_DERIVATIVE_TIME: Signal =
     Signal::real("governor_derivative_time", SECOND, 0.02, "Governor derivative time (on the measured speed)")
         .range(0.0, 10.0);

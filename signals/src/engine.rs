@@ -261,8 +261,8 @@ pub const ENGINE_INERTIA: Signal = Signal::real(
 pub const LOAD_INERTIA: Signal = Signal::real(
     "load_inertia",
     KILOGRAM_SQUARE_METRE,
-    40.0,
-    "Rotational inertia of the driven machine coupled to the flywheel",
+    200.0,
+    "Rotational inertia of the driven machine coupled to the flywheel (default: a 3.6 MW, 1500 r/min generator rotor, H about 0.55 s)",
 )
 .range(0.0, 10000.0);
 
