@@ -5,30 +5,47 @@ is exchanged at every communication point (Jacobi: both step from the same value
 import math
 
 import numpy as np
+from fmpy.fmi2 import fmi2Boolean, fmi2Integer, fmi2Real, fmi2ValueReference
 
 RPM = math.pi / 30.0
 RATED_TORQUE = 22_920.0
 
 TYPES = ("Real", "Integer", "Boolean")
+BUFFER = {"Real": fmi2Real, "Integer": fmi2Integer, "Boolean": fmi2Boolean}
 
 
-def links(source, target, source_causality, target_causality):
-    """Per type: value references in source and target of the variables named alike."""
-    out = {t: ([], []) for t in TYPES}
-    for v in source.md.modelVariables:
-        w = target.vars.get(v.name)
-        if v.causality == source_causality and w is not None and w.causality == target_causality:
-            out[v.type][0].append(v.valueReference)
-            out[v.type][1].append(w.valueReference)
-    return out
+class Link:
+    """The variables named alike in `source` (with `source_causality`) and `target` (with
+    `target_causality`), per type, with ctypes value-reference arrays and a value buffer
+    allocated once: a transfer is one get and one set call per type, no Python lists."""
 
+    def __init__(self, source, target, source_causality, target_causality):
+        self.source, self.target = source, target
+        self.parts = []
+        for t in TYPES:
+            pairs = [
+                (v.valueReference, target.vars[v.name].valueReference)
+                for v in source.md.modelVariables
+                if v.type == t
+                and v.causality == source_causality
+                and v.name in target.vars
+                and target.vars[v.name].causality == target_causality
+            ]
+            if not pairs:
+                continue
+            n = len(pairs)
+            source_refs = (fmi2ValueReference * n)(*[a for a, _ in pairs])
+            target_refs = (fmi2ValueReference * n)(*[b for _, b in pairs])
+            buffer = (BUFFER[t] * n)()
+            get = getattr(source.fmu, f"fmi2Get{t}")
+            put = getattr(target.fmu, f"fmi2Set{t}")
+            self.parts.append((get, put, source_refs, target_refs, n, buffer))
 
-def transfer(link, source, target):
-    get = {"Real": source.fmu.getReal, "Integer": source.fmu.getInteger, "Boolean": source.fmu.getBoolean}
-    put = {"Real": target.fmu.setReal, "Integer": target.fmu.setInteger, "Boolean": target.fmu.setBoolean}
-    for t, (a, b) in link.items():
-        if a:
-            put[t](b, get[t](a))
+    def transfer(self):
+        source, target = self.source.fmu.component, self.target.fmu.component
+        for get, put, source_refs, target_refs, n, buffer in self.parts:
+            get(source, source_refs, n, buffer)
+            put(target, target_refs, n, buffer)
 
 
 class Pair:
@@ -41,11 +58,11 @@ class Pair:
         # time = segment start + n·h within a segment of constant step, never accumulated
         self.segment_start = 0.0
         self.n = 0
-        self.to_engine = links(self.controller, self.engine, "output", "input")
-        self.to_controller = links(self.engine, self.controller, "output", "input")
+        self.to_engine = Link(self.controller, self.engine, "output", "input")
+        self.to_controller = Link(self.engine, self.controller, "output", "input")
         self.load = lambda t: 0.0
         self.engine.start(values=engine_values or {})
-        transfer(self.to_controller, self.engine, self.controller)
+        self.to_controller.transfer()
         self.controller.start(values={"start_request": True, **(controller_values or {})})
 
     @property
@@ -64,14 +81,19 @@ class Pair:
         rows = []
         refs = [(self.engine if n in self.engine.vars else self.controller, n) for n in record]
         steps = int(round(seconds / self.step))
-        load_vr = [self.engine.vr("load_torque")]
+        load_vr = (fmi2ValueReference * 1)(self.engine.vr("load_torque"))
+        load = (fmi2Real * 1)()
+        engine, controller = self.engine.fmu.component, self.controller.fmu.component
+        set_real = self.engine.fmu.fmi2SetReal
+        engine_step, controller_step = self.engine.fmu.fmi2DoStep, self.controller.fmu.fmi2DoStep
         for i in range(steps):
             t = self.time
-            transfer(self.to_engine, self.controller, self.engine)
-            self.engine.fmu.setReal(load_vr, [self.load(t)])
-            self.engine.fmu.doStep(t, self.step)
-            transfer(self.to_controller, self.engine, self.controller)
-            self.controller.fmu.doStep(t, self.step)
+            self.to_engine.transfer()
+            load[0] = self.load(t)
+            set_real(engine, load_vr, 1, load)
+            engine_step(engine, t, self.step, 1)
+            controller_step(controller, t, self.step, 1)
+            self.to_controller.transfer()
             self.n += 1
             if i % every == every - 1:
                 rows.append([self.time] + [s.get(name) for s, name in refs])
