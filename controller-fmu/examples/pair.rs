@@ -145,6 +145,9 @@ fn main() {
         imep_count += 1.0;
         if time >= next_print - 1e-9 {
             next_print += print_interval;
+            if std::env::var("ACCEL").is_ok() && time < seconds - 1e-9 {
+                controller.take_acceleration_means();
+            }
             let means: Vec<f64> = imep_sum.iter().map(|s| s / imep_count).collect();
             let m = means.iter().sum::<f64>() / 20.0;
             let cv_imep = (means.iter().map(|x| (x - m).powi(2)).sum::<f64>() / 20.0).sqrt() / m.abs().max(1.0);
@@ -184,6 +187,12 @@ fn main() {
                 cv.boolean(cp.starter_on),
             );
         }
+    }
+    if std::env::var("ACCEL").is_ok() {
+        // ACCEL: each cylinder's mean window acceleration over the last PRINT interval, in firing order
+        let accelerations = controller.take_acceleration_means();
+        let line: Vec<String> = signals::cylinders::FIRING_ORDER.iter().map(|&k| format!("{:.3}", accelerations[k].unwrap_or(f64::NAN))).collect();
+        eprintln!("accel {}", line.join(" "));
     }
     if std::env::var("DUMP").is_ok() {
         for k in 0..20 {

@@ -165,6 +165,11 @@ impl ControllerModel {
 }
 
 impl ControllerModel {
+    /// Each cylinder's mean window acceleration since the last call (for experiments in-process).
+    pub fn take_acceleration_means(&mut self) -> [Option<f64>; CYLINDERS] {
+        self.speed.take_means()
+    }
+
     /// Speed analysis, exhaust-temperature analysis, misfire handling and the strategy's
     /// compensation loop; returns each cylinder's fuel ratio and writes the status outputs.
     fn uniformity(&mut self, v: &mut Values, time: f64, log: &Logger) -> [f64; CYLINDERS] {

@@ -21,6 +21,9 @@ pub struct SpeedAnalysis {
     fresh: [bool; CYLINDERS],
     /// coefficient of variation of the accelerations over the last complete cycle
     pub cv: f64,
+    /// sums of each cylinder's accelerations since the last `take_means`
+    sum: [f64; CYLINDERS],
+    count: [u32; CYLINDERS],
 }
 
 impl Default for SpeedAnalysis {
@@ -31,6 +34,8 @@ impl Default for SpeedAnalysis {
             acceleration: [0.0; CYLINDERS],
             fresh: [false; CYLINDERS],
             cv: 0.0,
+            sum: [0.0; CYLINDERS],
+            count: [0; CYLINDERS],
         }
     }
 }
@@ -87,12 +92,23 @@ impl SpeedAnalysis {
                 if start_time.is_finite() && time > start_time {
                     self.acceleration[cylinder] = (speed - start_speed) / (time - start_time);
                     self.fresh[cylinder] = true;
+                    self.sum[cylinder] += self.acceleration[cylinder];
+                    self.count[cylinder] += 1;
                 }
                 if position == CYLINDERS - 1 {
                     self.close_cycle(excluded);
                 }
             }
         }
+    }
+
+    /// Mean acceleration of each cylinder over its windows since the last call (None without
+    /// one), and a fresh start of the sums.
+    pub fn take_means(&mut self) -> [Option<f64>; CYLINDERS] {
+        let means = std::array::from_fn(|k| (self.count[k] > 0).then(|| self.sum[k] / self.count[k] as f64));
+        self.sum = [0.0; CYLINDERS];
+        self.count = [0; CYLINDERS];
+        means
     }
 
     fn close_cycle(&mut self, excluded: &[bool; CYLINDERS]) {
@@ -141,6 +157,11 @@ mod tests {
         assert!((weak.cv - 0.044).abs() < 0.004, "{}", weak.cv);
         let slowest = (0..CYLINDERS).min_by(|&a, &b| weak.acceleration[a].total_cmp(&weak.acceleration[b])).unwrap();
         assert_eq!(slowest, 4);
+        // the means over all windows so far rank the same, and the sums start afresh
+        let mut weak = weak;
+        let means = weak.take_means();
+        assert!(means[4].unwrap() < means[5].unwrap() * 0.9);
+        assert!(weak.take_means().iter().all(|m| m.is_none()));
     }
 
     #[test]
