@@ -2,3 +2,4 @@
 //! and wired by variable name (`coupling`), used by the benchmark and the scenario runner.
 
 pub mod coupling;
+pub mod scenario;
