@@ -186,9 +186,15 @@ impl<M: Model> Instance<M> {
 
     fn get<T: Copy>(&self, function: &str, t: VarType, vrs: &[u32], out: &mut [T], read: impl Fn(&Values, usize) -> T) -> CallResult {
         self.check(Call::Get, function)?;
+        let access = &M::interface().access;
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            let v = self.lookup(function, *vr, t)?;
-            *slot = read(&self.sim.values, v.slot);
+            match access.get(*vr as usize) {
+                Some(a) if a.var_type == t => *slot = read(&self.sim.values, a.slot as usize),
+                _ => {
+                    // the full lookup explains what is wrong
+                    self.lookup(function, *vr, t)?;
+                }
+            }
         }
         Ok(Status::Ok)
     }
@@ -238,17 +244,26 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// Validates every value before writing any, so a refused call changes nothing.
+    /// Validates every value before writing any, so a refused call changes nothing. The checks
+    /// run on the compact access table; a refusal is explained from the full variable.
     fn set<T: Copy + Into<f64>>(&mut self, function: &str, t: VarType, vrs: &[u32], values: &[T], write: impl Fn(&mut Values, usize, T)) -> CallResult {
         self.check(Call::Set, function)?;
+        let access = &M::interface().access;
+        let before_init_end = matches!(self.sim.state, ModelState::Instantiated | ModelState::InitializationMode);
         for (vr, value) in vrs.iter().zip(values) {
-            let v = self.lookup(function, *vr, t)?;
-            self.check_writable(function, v)?;
-            self.check_range(function, v, (*value).into())?;
+            let x: f64 = (*value).into();
+            let fine = match access.get(*vr as usize) {
+                Some(a) => a.var_type == t && a.settable && (before_init_end || !a.fixed) && x.is_finite() && x >= a.min && x <= a.max,
+                None => false,
+            };
+            if !fine {
+                let v = self.lookup(function, *vr, t)?;
+                self.check_writable(function, v)?;
+                self.check_range(function, v, x)?;
+            }
         }
         for (vr, value) in vrs.iter().zip(values) {
-            let slot = M::interface().variables[*vr as usize].slot;
-            write(&mut self.sim.values, slot, *value);
+            write(&mut self.sim.values, access[*vr as usize].slot as usize, *value);
         }
         Ok(Status::Ok)
     }

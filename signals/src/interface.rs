@@ -52,12 +52,28 @@ pub struct Port {
     pub first_value_reference: u32,
 }
 
+/// What getting and setting a variable needs, packed small so that the many values a master
+/// exchanges every step stay in cache (the full [`Variable`] is for messages and the XML).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Access {
+    pub slot: u32,
+    pub var_type: VarType,
+    /// An input or a parameter (the causalities a master may write).
+    pub settable: bool,
+    /// A fixed parameter: settable only before initialization ends.
+    pub fixed: bool,
+    pub min: f64,
+    pub max: f64,
+}
+
 /// A model's complete interface.
 #[derive(Debug, Clone)]
 pub struct Interface {
     pub info: ModelInfo,
     /// In value-reference order: `variables[vr]` has value reference `vr`.
     pub variables: Vec<Variable>,
+    /// `access[vr]`: the compact view of `variables[vr]`.
+    pub access: Vec<Access>,
     slots: [usize; 3],
     guid: String,
 }
@@ -134,7 +150,19 @@ impl InterfaceBuilder {
 
     pub fn build(self) -> Interface {
         let guid = guid_of(&self.info, &self.variables);
-        Interface { info: self.info, variables: self.variables, slots: self.slots, guid }
+        let access = self
+            .variables
+            .iter()
+            .map(|v| Access {
+                slot: v.slot as u32,
+                var_type: v.var_type(),
+                settable: matches!(v.causality, Causality::Input | Causality::Parameter),
+                fixed: v.causality == Causality::Parameter && v.variability == Variability::Fixed,
+                min: v.signal.min.unwrap_or(f64::NEG_INFINITY),
+                max: v.signal.max.unwrap_or(f64::INFINITY),
+            })
+            .collect();
+        Interface { info: self.info, variables: self.variables, access, slots: self.slots, guid }
     }
 }
 
