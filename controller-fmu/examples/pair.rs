@@ -97,6 +97,10 @@ fn main() {
     copy(&to_controller, &ev, &mut cv);
     controller.initialize(&mut cv, 0.0, &log).unwrap();
     let rated_torque = 22_920.0;
+    // diagnostics switched by environment variables, read once
+    let trace_speed = std::env::var("TRACE_SPEED").is_ok();
+    let glitch = std::env::var("GLITCH").is_ok();
+    let accel = std::env::var("ACCEL").is_ok();
     let wall = std::time::Instant::now();
     let steps = (seconds / step).round() as u64;
     let mut next_print = 0.0;
@@ -125,10 +129,10 @@ fn main() {
         copy(&to_controller, &ev, &mut cv);
         controller.do_step(&mut cv, t, step, &log).unwrap();
         let time = (n + 1) as f64 * step;
-        if std::env::var("TRACE_SPEED").is_ok() && time > seconds - 0.01 {
+        if trace_speed && time > seconds - 0.01 {
             eprintln!("speed {:.2} {:.4}", ev.real(ep.crank_angle).to_degrees(), ev.real(ep.crank_speed));
         }
-        if std::env::var("GLITCH").is_ok() && time > 6.0 {
+        if glitch && time > 6.0 {
             let imeps = ev.reals(ep.imep);
             let mean = imeps.iter().sum::<f64>() / 20.0;
             for k in 0..20 {
@@ -145,7 +149,7 @@ fn main() {
         imep_count += 1.0;
         if time >= next_print - 1e-9 {
             next_print += print_interval;
-            if std::env::var("ACCEL").is_ok() && time < seconds - 1e-9 {
+            if accel && time < seconds - 1e-9 {
                 controller.take_acceleration_means();
             }
             let means: Vec<f64> = imep_sum.iter().map(|s| s / imep_count).collect();
@@ -188,7 +192,7 @@ fn main() {
             );
         }
     }
-    if std::env::var("ACCEL").is_ok() {
+    if accel {
         // ACCEL: each cylinder's mean window acceleration over the last PRINT interval, in firing order
         let accelerations = controller.take_acceleration_means();
         let line: Vec<String> = signals::cylinders::FIRING_ORDER.iter().map(|&k| format!("{:.3}", accelerations[k].unwrap_or(f64::NAN))).collect();

@@ -41,11 +41,12 @@ pub fn equalize(
         }
     }
     let n_active = active.iter().filter(|&&a| a).count() as f64;
-    let movable: Vec<usize> = (0..CYLINDERS).filter(|&k| adjustable[k] && active[k]).collect();
-    if !movable.is_empty() {
+    let movable = |k: usize| adjustable[k] && active[k];
+    let n_movable = (0..CYLINDERS).filter(|&k| movable(k)).count();
+    if n_movable > 0 {
         let total: f64 = (0..CYLINDERS).filter(|&k| active[k]).map(|k| ratio[k]).sum();
-        let shift = (n_active - total) / movable.len() as f64;
-        for &k in &movable {
+        let shift = (n_active - total) / n_movable as f64;
+        for k in (0..CYLINDERS).filter(|&k| movable(k)) {
             ratio[k] = (ratio[k] + shift).clamp(1.0 - s.max_deviation, 1.0 + s.max_deviation);
         }
     }
