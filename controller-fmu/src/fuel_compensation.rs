@@ -64,7 +64,6 @@ pub struct FuelCompensation {
     next_step: f64,
     best_spread: f64,
     without_improvement: i32,
-    pub steps: u32,
     /// the compensation counter ran out: ratios are held
     pub frozen: bool,
 }
@@ -76,7 +75,6 @@ impl Default for FuelCompensation {
             next_step: f64::NAN,
             best_spread: f64::INFINITY,
             without_improvement: 0,
-            steps: 0,
             frozen: false,
         }
     }
@@ -122,7 +120,6 @@ impl FuelCompensation {
             }
         }
         equalize(&mut self.ratio, relative_error, adjustable, active, s);
-        self.steps += 1;
         false
     }
 

@@ -301,19 +301,19 @@ impl Plant {
             if closed && in_combustion_window(theta) {
                 // valves shut: this cylinder alone takes two half steps (finer combustion)
                 let half = 0.5 * dt;
-                let first = self.in_cylinder(k, half, self.crank_angle, &g, p, t, x, omega, mean_piston_speed, c);
+                let first = self.in_cylinder(k, half, self.crank_angle, &g, p, t, x, omega, mean_piston_speed, true, c);
                 self.apply(k, first.mass, first.energy, first.burned);
                 let g_mid = geometry::kinematics(theta + omega * half, self.build.rod_ratio);
                 let (p_mid, t_mid, x_mid) = self.gas_state(k, g_mid.volume);
                 let second =
-                    self.in_cylinder(k, half, self.crank_angle + omega * half, &g_mid, p_mid, t_mid, x_mid, omega, mean_piston_speed, c);
+                    self.in_cylinder(k, half, self.crank_angle + omega * half, &g_mid, p_mid, t_mid, x_mid, omega, mean_piston_speed, true, c);
                 self.apply(k, second.mass, second.energy, second.burned);
                 injected_total += first.injected + second.injected;
                 indicated_torque += 0.5 * (first.torque + second.torque);
                 continue;
             }
 
-            let change = self.in_cylinder(k, dt, self.crank_angle, &g, p, t, x, omega, mean_piston_speed, c);
+            let change = self.in_cylinder(k, dt, self.crank_angle, &g, p, t, x, omega, mean_piston_speed, closed, c);
             injected_total += change.injected;
             indicated_torque += change.torque;
             let (mut dm, mut de, mut db) = (change.mass, change.energy, change.burned);
@@ -476,6 +476,7 @@ impl Plant {
         x: f64,
         omega: f64,
         mean_piston_speed: f64,
+        closed: bool,
         c: &Commands,
     ) -> InCylinder {
         let timing = timing_angle(crank_angle, k);
@@ -512,7 +513,6 @@ impl Plant {
             (1.0 - x).max(0.0),
             mean_piston_speed,
         );
-        let closed = gas_exchange::valves_closed(geometry::wrap_cycle(crank_angle - self.phase[k]));
         let wall_heat = heat_transfer::wall_heat_flow(
             p,
             t,
