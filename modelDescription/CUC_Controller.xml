@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{b2b83e3d-3dd4-e39f-0030-448b51f41b98}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{4694fe6f-34af-bdb8-2291-8bb803f1bcbb}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -932,13 +932,31 @@
     <ScalarVariable name="temperature_dead_band" valueReference="290" description="Exhaust temperature deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" min="0.0" max="100.0" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_interval" valueReference="291" description="Time between cylinder-pressure loop steps (IMEP averaged in between)" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_temperature_offset[1]" valueReference="291" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 1: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+      <Real unit="K" displayUnit="degC" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compensation_temperature_offset[2]" valueReference="292" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 2: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+      <Real unit="K" displayUnit="degC" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compensation_temperature_offset[3]" valueReference="293" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 3: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+      <Real unit="K" displayUnit="degC" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compensation_temperature_offset[4]" valueReference="294" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 4: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+      <Real unit="K" displayUnit="degC" start="80.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compensation_temperature_offset[5]" valueReference="295" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 5: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+      <Real unit="K" displayUnit="degC" start="115.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="compensation_temperature_offset[6]" valueReference="296" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 6: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+      <Real unit="K" displayUnit="degC" start="165.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_interval" valueReference="297" description="Time between cylinder-pressure loop steps (IMEP averaged in between)" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0.01" max="3600.0" start="4.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain" valueReference="292" description="Fraction of each cylinder&apos;s relative IMEP deviation corrected per pressure-loop step" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_gain" valueReference="298" description="Fraction of each cylinder&apos;s relative IMEP deviation corrected per pressure-loop step" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="2.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_dead_band" valueReference="293" description="Relative IMEP deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_dead_band" valueReference="299" description="Relative IMEP deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.0002"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,7 +1,8 @@
 """The controller's uniformity functions in closed loop with the plant, through fmpy on the
 packed FMUs at a 1 ms communication step, from a warm start with the default injector spread
 and cyclic variation. CV of IMEP is the spread across cylinders of each cylinder's IMEP
-averaged over the last 10 s (the paper's evaluation)."""
+averaged over the last 10 s (the paper's evaluation); likewise for p_max and the exhaust
+temperature."""
 
 import numpy as np
 import pytest
@@ -9,13 +10,17 @@ import pytest
 from pair import RATED_TORQUE, RPM, Pair
 
 IMEP = [f"imep[{k}]" for k in range(1, 21)]
+PMAX = [f"p_max[{k}]" for k in range(1, 21)]
+TEX = [f"T_ex[{k}]" for k in range(1, 21)]
+LOADS = [0.25, 0.5, 0.75, 1.0]
 STATUS = [f"cylinder_status[{k}]" for k in range(1, 21)]
 RATIO = [f"fuel_ratio[{k}]" for k in range(1, 21)]
 
 
 def run(engine, controller, load, strategy, seconds=60.0, events=(), record=(), engine_values=None):
     """Runs the pair at `load` with `strategy`; `events` are (time, engine variable, value).
-    Returns the recording of the last 10 s (IMEP) and of `record` over the whole run."""
+    Returns the cross-cylinder CVs of the last 10 s (`imep`, `pmax`, `tex`) and the recording
+    of `record` over the whole run."""
     pair = Pair(engine, controller, engine_values=engine_values, controller_values={"strategy": strategy}, step=1e-3)
     pair.load = lambda t: load * RATED_TORQUE * min(t / 4.0, 1.0)
     traces = {}
@@ -28,47 +33,52 @@ def run(engine, controller, load, strategy, seconds=60.0, events=(), record=(), 
             t = at
             if name is not None:
                 pair.engine.set(name, value)
-        last = pair.run(seconds - t, record=IMEP + list(record), every=5)
+        last = pair.run(seconds - t, record=IMEP + PMAX + TEX + list(record), every=5)
     finally:
         pair.free()
     for key in record:
         traces[key] = np.concatenate([traces.get(key, np.zeros(0)), last[key]])
     traces["time"] = np.concatenate([traces.get("time", np.zeros(0)), last["time"]])
-    means = np.array([last[name].mean() for name in IMEP])
-    return means.std() / means.mean(), traces
+    cvs = {}
+    for key, names in (("imep", IMEP), ("pmax", PMAX), ("tex", TEX)):
+        means = np.array([last[name].mean() for name in names])
+        cvs[key] = means.std() / means.mean()
+    return cvs, traces
 
 
 @pytest.fixture(scope="module")
 def cv(engine, controller):
     results = {}
 
-    def get(load, strategy):
+    def get(load, strategy, key="imep"):
         if (load, strategy) not in results:
             results[(load, strategy)] = run(engine, controller, load, strategy)[0]
-        return results[(load, strategy)]
+        return results[(load, strategy)][key]
 
     return get
 
 
-@pytest.mark.parametrize("load", [0.25, 1.0])
-def test_pressure_loop_removes_nine_tenths_of_the_spread(cv, load):
+@pytest.mark.parametrize("load", LOADS)
+def test_pressure_loop_removes_at_least_95_percent_of_the_spread(cv, load):
     open_loop, closed = cv(load, 0), cv(load, 2)
     assert open_loop > 0.01, "the default injector spread gives an IMEP spread above 1 %"
+    assert closed < 0.05 * open_loop, f"{closed:.4%} vs open loop {open_loop:.4%}"
+
+
+@pytest.mark.parametrize("load", LOADS)
+def test_exhaust_temperature_loop_removes_nine_tenths_and_ends_near_the_pressure_loop(cv, load):
+    open_loop, closed = cv(load, 0), cv(load, 1)
     assert closed < 0.1 * open_loop, f"{closed:.4%} vs open loop {open_loop:.4%}"
+    # issue 4: within 0.5 percentage points of the pressure loop (the paper: within 0.2)
+    assert closed - cv(load, 2) < 0.002, f"{closed:.4%} vs pressure loop {cv(load, 2):.4%}"
 
 
-def test_exhaust_temperature_loop_at_25_percent_load_removes_most_of_the_spread(cv):
-    open_loop, closed = cv(0.25, 0), cv(0.25, 1)
-    assert closed < 0.15 * open_loop, f"{closed:.4%} vs open loop {open_loop:.4%}"
-    # and it ends close to the pressure loop (issue 4: within 0.5 percentage points)
-    assert closed - cv(0.25, 2) < 0.005
-
-
-def test_exhaust_temperature_loop_at_rated_load_halves_the_spread_at_least(cv):
-    # the issue asks for 90 %; at rated the loop reaches about 75 % (see README, open issue 4)
-    open_loop, closed = cv(1.0, 0), cv(1.0, 1)
-    assert closed < 0.5 * open_loop, f"{closed:.4%} vs open loop {open_loop:.4%}"
-    assert closed - cv(1.0, 2) < 0.005
+@pytest.mark.parametrize("load", LOADS)
+@pytest.mark.parametrize("strategy", [1, 2])
+def test_peak_pressures_and_exhaust_temperatures_become_more_uniform_too(cv, load, strategy):
+    # p_max falls least: unequal injection rates give unequal peaks at equal IMEP (README)
+    assert cv(load, strategy, "pmax") < cv(load, 0, "pmax")
+    assert cv(load, strategy, "tex") < 0.5 * cv(load, 0, "tex")
 
 
 @pytest.mark.parametrize("load, seed", [(1.0, 1), (0.25, 7)])

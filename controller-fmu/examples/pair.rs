@@ -5,7 +5,8 @@
 //! `cargo run --release -p controller-fmu --example pair -- LOAD_FRACTION SECONDS [STEP] [INITIAL_RPM]`
 //! (the load is ramped in over 4 s; INITIAL_RPM 0 starts from rest). Environment: STRATEGY
 //! (default 1), DEAD=K@T (cylinder index K's injector dies at T s), FAULT=K@T@F (thermocouple
-//! fault F on cylinder K from T s).
+//! fault F on cylinder K from T s), STRETCH=K@F (cylinder K's main injection F times as long:
+//! the compensation's own effect), DEV=K@D, UNIFORM, VARIATION, ACCEL, DUMP, PRINT.
 
 use chd622v20_engine::EngineModel;
 use cuc_controller::ControllerModel;
@@ -101,6 +102,10 @@ fn main() {
     let trace_speed = std::env::var("TRACE_SPEED").is_ok();
     let glitch = std::env::var("GLITCH").is_ok();
     let accel = std::env::var("ACCEL").is_ok();
+    let stretch: Option<(usize, f64)> = std::env::var("STRETCH").ok().map(|s| {
+        let (k, f) = s.split_once('@').expect("K@FACTOR");
+        (k.parse().expect("index"), f.parse().expect("number"))
+    });
     let wall = std::time::Instant::now();
     let steps = (seconds / step).round() as u64;
     let mut next_print = 0.0;
@@ -109,6 +114,10 @@ fn main() {
     for n in 0..steps {
         let t = n as f64 * step;
         copy(&to_engine, &cv, &mut ev);
+        if let Some((k, factor)) = stretch {
+            // STRETCH=K@F: cylinder K's main injection lasts F times as long (an actuator test)
+            ev.reals_mut(ep.main_duration)[k] *= factor;
+        }
         ev.set_real(ep.load_torque, load_fraction * rated_torque * (t / 4.0).min(1.0));
         if let Some(l) = &load_step {
             // LOAD_STEP=FROM@TO@T: FROM (ramped in) until T, then TO at once (fractions of rated)

@@ -57,6 +57,30 @@ pub fn equalize(
     }
 }
 
+/// The exhaust-temperature stage's estimate of each cylinder's relative fuel excess, and the
+/// spread the compensation counter judges (the standard deviation of the temperature errors).
+///
+/// A cylinder's target is not the mean temperature but `offset` (K per unit ratio) times its
+/// ratio's distance from the mean ratio: an injector that delivers too much through a higher
+/// flow rate is corrected by a shorter injection, which removes the latest-burning fuel, and at
+/// equal work such a cylinder runs colder than the others. `deviation` is each reading's
+/// distance from the mean of the `used` ones; `rise` converts kelvin to relative fuel.
+pub fn temperature_error(
+    deviation: &[f64; CYLINDERS],
+    used: &[bool; CYLINDERS],
+    ratio: &[f64; CYLINDERS],
+    offset: f64,
+    rise: f64,
+    dead_band: f64,
+) -> ([f64; CYLINDERS], f64) {
+    let n = used.iter().filter(|&&u| u).count().max(1) as f64;
+    let mean_ratio = (0..CYLINDERS).filter(|&k| used[k]).map(|k| ratio[k]).sum::<f64>() / n;
+    let miss: [f64; CYLINDERS] = std::array::from_fn(|k| if used[k] { deviation[k] - offset * (ratio[k] - mean_ratio) } else { 0.0 });
+    let spread = (miss.iter().map(|m| m * m).sum::<f64>() / n).sqrt();
+    let error = miss.map(|m| if m.abs() > dead_band { m / rise } else { 0.0 });
+    (error, spread)
+}
+
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct FuelCompensation {
     pub ratio: [f64; CYLINDERS],
@@ -168,6 +192,25 @@ mod tests {
         assert_eq!(ratio[9], 0.0);
         let total: f64 = ratio.iter().sum();
         assert!((total - 19.0).abs() < 1e-12, "{total}");
+    }
+
+    #[test]
+    fn a_cylinder_compensated_down_is_balanced_when_it_runs_colder_by_the_offset() {
+        // A3 runs 5 % lean of the others (mean ratio 1) and 8 K colder: with 160 K per unit
+        // ratio that is its target, and the others' small warm excess is theirs
+        let offset = 160.0;
+        let mut ratio = [1.0 + 0.05 / 19.0; CYLINDERS];
+        ratio[2] = 0.95;
+        let deviation: [f64; CYLINDERS] = std::array::from_fn(|k| offset * (ratio[k] - 1.0));
+        assert!(deviation.iter().sum::<f64>().abs() < 1e-9);
+        let used = [true; CYLINDERS];
+        let (error, spread) = temperature_error(&deviation, &used, &ratio, offset, 500.0, 0.3);
+        assert!(error.iter().all(|&e| e == 0.0), "{error:?}");
+        assert!(spread < 1e-9);
+        // with no offset the same cylinder reads as lean and would get more fuel
+        let (plain, plain_spread) = temperature_error(&deviation, &used, &ratio, 0.0, 500.0, 0.3);
+        assert!((plain[2] - (-8.0 / 500.0)).abs() < 1e-12);
+        assert!(plain_spread > 1.0);
     }
 
     #[test]

@@ -13,7 +13,8 @@ use signals::cylinders::CYLINDERS;
 use signals::{Interface, Values};
 
 use crate::exhaust_analysis::{statistics, SensorCheck};
-use crate::fuel_compensation::{CompensationSettings, FuelCompensation};
+use crate::fuel_compensation::{temperature_error, CompensationSettings, FuelCompensation};
+use crate::table::interpolate;
 use crate::governor::{Governor, GovernorInputs, GovernorSettings, Phase};
 use crate::injection_map::{pulse_spectrum, rail_setpoint, MapSettings};
 use crate::misfire::MisfireDetection;
@@ -135,7 +136,7 @@ impl ControllerModel {
             log.info("logEvents", &format!("t = {time:.4} s: governor {:?} -> {:?}", phase_before, self.governor.phase));
         }
 
-        let ratio = self.uniformity(v, time, log);
+        let ratio = self.uniformity(v, time, governed.fuel, log);
         let map = map_settings(v, p);
         let rail_pressure = v.real(p.rail_pressure);
         let boost = v.real(p.boost_pressure);
@@ -172,7 +173,7 @@ impl ControllerModel {
 
     /// Speed analysis, exhaust-temperature analysis, misfire handling and the strategy's
     /// compensation loop; returns each cylinder's fuel ratio and writes the status outputs.
-    fn uniformity(&mut self, v: &mut Values, time: f64, log: &Logger) -> [f64; CYLINDERS] {
+    fn uniformity(&mut self, v: &mut Values, time: f64, fuel: f64, log: &Logger) -> [f64; CYLINDERS] {
         let p = ports();
         let q = &p.parameters;
         let strategy = v.integer(p.strategy);
@@ -234,17 +235,22 @@ impl ControllerModel {
                 if self.exhaust_loop.due(time, loop_running, &s) {
                     let excluded: [bool; CYLINDERS] = std::array::from_fn(|k| self.sensors.failed[k] || shielded[k]);
                     let stats = statistics(&readings, &excluded);
-                    let dead_band = v.real(q.temperature_dead_band);
-                    if stats.used.iter().zip(&stats.deviation).any(|(&u, d)| u && d.abs() > dead_band) {
-                        // relative fuel excess from the temperature rise over the charge air
-                        let rise = (stats.mean - v.real(p.boost_temperature)).max(1.0) * v.real(q.temperature_fuel_sensitivity);
-                        let error: [f64; CYLINDERS] =
-                            std::array::from_fn(|k| if stats.deviation[k].abs() > dead_band { stats.deviation[k] / rise } else { 0.0 });
-                        if self.exhaust_loop.step(&error, stats.standard_deviation, &stats.used, &active, &s)
-                            && log.wants(Status::Ok, "logEvents")
-                        {
-                            log.info("logEvents", &format!("t = {time:.3} s: compensation counter ran out, fuel ratios held"));
-                        }
+                    // relative fuel excess from the temperature rise over the charge air
+                    let rise = (stats.mean - v.real(p.boost_temperature)).max(1.0) * v.real(q.temperature_fuel_sensitivity);
+                    let offset = interpolate(v.reals(q.map_fuel), v.reals(q.compensation_temperature_offset), fuel);
+                    let (error, spread) = temperature_error(
+                        &stats.deviation,
+                        &stats.used,
+                        &self.exhaust_loop.ratio,
+                        offset,
+                        rise,
+                        v.real(q.temperature_dead_band),
+                    );
+                    if error.iter().any(|&e| e != 0.0)
+                        && self.exhaust_loop.step(&error, spread, &stats.used, &active, &s)
+                        && log.wants(Status::Ok, "logEvents")
+                    {
+                        log.info("logEvents", &format!("t = {time:.3} s: compensation counter ran out, fuel ratios held"));
                     }
                 }
                 self.exhaust_loop.ratio

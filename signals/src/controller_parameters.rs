@@ -224,6 +224,13 @@ pub const TEMPERATURE_FUEL_SENSITIVITY: Signal = Signal::real(
     "Relative exhaust temperature rise over the charge air per relative fuel change of one cylinder",
 )
 .range(0.05, 10.0);
+pub const COMPENSATION_TEMPERATURE_OFFSET: Signal = Signal::real(
+    "compensation_temperature_offset",
+    KELVIN,
+    0.0,
+    "Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint {i}: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector's flow error, so equal IMEP, not equal temperature, is the target",
+)
+.table(&[0.0, 0.0, 20.0, 80.0, 115.0, 165.0]);
 pub const TEMPERATURE_DEAD_BAND: Signal = Signal::real(
     "temperature_dead_band",
     KELVIN,
@@ -292,6 +299,7 @@ pub struct ParameterPorts {
     pub compensation_limit: Port,
     pub temperature_fuel_sensitivity: Port,
     pub temperature_dead_band: Port,
+    pub compensation_temperature_offset: Port,
     pub pressure_interval: Port,
     pub pressure_gain: Port,
     pub pressure_dead_band: Port,
@@ -342,6 +350,7 @@ pub fn add_parameters(b: &mut InterfaceBuilder) -> ParameterPorts {
         compensation_limit: add(COMPENSATION_LIMIT),
         temperature_fuel_sensitivity: add(TEMPERATURE_FUEL_SENSITIVITY),
         temperature_dead_band: add(TEMPERATURE_DEAD_BAND),
+        compensation_temperature_offset: add(COMPENSATION_TEMPERATURE_OFFSET),
         pressure_interval: add(PRESSURE_INTERVAL),
         pressure_gain: add(PRESSURE_GAIN),
         pressure_dead_band: add(PRESSURE_DEAD_BAND),
