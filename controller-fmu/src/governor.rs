@@ -101,6 +101,10 @@ pub fn smoke_limit(s: &GovernorSettings, boost_pressure: f64, boost_temperature:
     trapped_air / (s.smoke_lambda * STOICHIOMETRIC_AIR_FUEL)
 }
 
+/// A start sequence that finds the engine above this multiple of the idle speed hands over to
+/// the running governor: a real start ends at the first sample past idle, far below it.
+const RUNNING_FACTOR: f64 = 1.5;
+
 impl Governor {
     /// The phase change that a start request, or its withdrawal, causes at the current speed.
     fn next_phase(&mut self, s: &GovernorSettings, i: &GovernorInputs) {
@@ -115,6 +119,15 @@ impl Governor {
                 self.reference = i.speed;
             }
             Phase::Stopped => self.phase = Phase::Cranking,
+            Phase::Cranking | Phase::Starting if i.speed >= RUNNING_FACTOR * s.idle_speed => {
+                // far above idle within a start: the engine was running all along (a master that
+                // initializes the controller before it passes on the engine's speed); the jump
+                // from the stale speed is no acceleration
+                self.phase = Phase::Running;
+                self.reference = i.speed;
+                self.last_speed = i.speed;
+                self.speed_rate = 0.0;
+            }
             Phase::Cranking if i.speed >= s.fuel_start_speed => self.phase = Phase::Starting,
             Phase::Starting if i.speed >= s.idle_speed => {
                 // end of the start: the PID takes over from the start quantity without a bump
@@ -230,6 +243,22 @@ mod tests {
         assert!((g.reference - 600.2 * RPM).abs() < 1e-9, "{}", g.reference / RPM);
         let out = g.step(&s, &GovernorInputs { start_request: false, ..inputs(8.0, 600.0 * RPM) });
         assert_eq!((g.phase, out.fuel), (Phase::Stopped, 0.0));
+    }
+
+    #[test]
+    fn a_start_that_finds_the_engine_running_governs_from_its_speed() {
+        let s = settings();
+        let mut g = Governor::default();
+        // initialized before the engine's speed arrived: cranking at first
+        g.step(&s, &inputs(0.0, 0.0));
+        assert_eq!(g.phase, Phase::Cranking);
+        let out = g.step(&s, &inputs(0.001, 1470.0 * RPM));
+        assert_eq!((g.phase, out.starter_on), (Phase::Running, false));
+        // from the present speed (plus one ramp increment towards the set point)
+        assert!((g.reference - 1470.1 * RPM).abs() < 1e-9, "{}", g.reference / RPM);
+        // falling below the reference asks for fuel at once
+        let out = g.step(&s, &inputs(0.002, 1460.0 * RPM));
+        assert!(out.fuel > 0.0);
     }
 
     #[test]

@@ -1,5 +1,8 @@
 //! `fmu-tool xml DIR`: writes the generated model descriptions into DIR (modelDescription/).
-//! `fmu-tool pack LIBDIR OUTDIR`: packs both FMUs from the shared libraries built in LIBDIR.
+//! `fmu-tool pack LIBDIR OUTDIR`: packs both FMUs from the shared libraries built in LIBDIR,
+//! then the pair as `OUTDIR/CUC_System.ssp` with the OSP system files beside it.
+
+mod system_structure;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -32,7 +35,7 @@ fn pack(lib_dir: &Path, out_dir: &Path) -> Result<(), String> {
         pack_fmu(interface, &library, &[("interface.tsv", table.into_bytes())], &fmu)?;
         println!("packed {}", fmu.display());
     }
-    Ok(())
+    system_structure::write(out_dir)
 }
 
 /// The variable table as tab-separated text, for tools that want it without parsing XML.
