@@ -1,4 +1,4 @@
-"""The fmpy half of scripts/bench: the pair through fmpy's FMU2Slave (tests/pair.py), strategy 1,
+"""The fmpy half of scripts/bench: the pair through fmpy's FMU2Slave (the cuc_cosim package), strategy 1,
 rated load, 1 ms communication step, 10 s after settling; prints the real-time factor."""
 
 import pathlib
@@ -7,10 +7,7 @@ import sys
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests"))
-
-from fmu import Unpacked  # noqa: E402
-from pair import RATED_TORQUE, Pair  # noqa: E402
+from cuc_cosim import RATED_TORQUE, Pair, Unpacked
 
 
 def once(engine, controller):

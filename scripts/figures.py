@@ -3,15 +3,12 @@
 paper's Figure 5 (docs/cylinder_pressure.svg). Run by scripts/figures after scripts/build."""
 
 import pathlib
-import sys
 
 import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests"))
-
-from fmu import Unpacked  # noqa: E402
-from pair import RAMP, RATED_TORQUE, SETTLE, Pair, operating_point  # noqa: E402
+from cuc_cosim import RATED_TORQUE, Pair, Unpacked
+from cuc_cosim.experiments import RAMP, SETTLE, operating_point
 
 LOADS = (0.25, 0.5, 0.75, 1.0)
 COLOURS = ("#1b9e77", "#d95f02", "#7570b3", "#e7298a")

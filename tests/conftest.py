@@ -5,7 +5,7 @@ import pathlib
 
 import pytest
 
-from fmu import Unpacked
+from cuc_cosim import Unpacked
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 DIST = ROOT / "dist"

@@ -1,7 +1,9 @@
-"""The demo's strategy comparison (`scripts/cv_table.py --quick`: 30 s runs, the last 10 s
-averaged, through the native master): the table has every load and strategy, and in that time
-both loops already make every load's IMEP and exhaust temperatures more uniform than open
-loop, the pressure loop's IMEP the most, and leave p_max no less uniform."""
+"""The main job in its short form (`scripts/demo.py --quick`: the same experiments, the
+comparison runs 30 s, the last 10 s averaged, through the native master): it writes every
+figure and the report, the table has every load and strategy, and in that time both loops
+already make every load's IMEP and exhaust temperatures more uniform than open loop, the
+pressure loop's IMEP the most, and leave p_max no less uniform; the start, the load steps and
+the dead injector meet their rules."""
 
 import csv
 import pathlib
@@ -11,14 +13,34 @@ import sys
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
+OUT = ROOT / "out"
+FIGURES = ["fig19a_start_and_idle.png", "fig19b_load_steps.png", "fig20_cylinders_at_rated_load.png", "fig21_cv_against_load.png"]
 
 
 @pytest.fixture(scope="module")
-def table():
-    subprocess.run([sys.executable, str(ROOT / "scripts" / "cv_table.py"), "--quick"], check=True, cwd=ROOT, capture_output=True)
-    with open(ROOT / "out" / "cv_table.csv") as f:
+def demo():
+    for name in FIGURES + ["report.md", "cv_table.csv"]:
+        (OUT / name).unlink(missing_ok=True)
+    done = subprocess.run([sys.executable, str(ROOT / "scripts" / "demo.py"), "--quick"], cwd=ROOT, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    return done.stdout
+
+
+@pytest.fixture(scope="module")
+def table(demo):
+    with open(OUT / "cv_table.csv") as f:
         rows = list(csv.DictReader(f))
     return {(int(r["load"]), int(r["strategy"])): {k: float(r[k]) for k in ("cv_imep", "cv_pmax", "cv_tex")} for r in rows}
+
+
+def test_every_figure_and_the_report_are_written(demo):
+    for name in FIGURES:
+        data = (OUT / name).read_bytes()
+        assert data.startswith(b"\x89PNG") and len(data) > 20_000, name
+    report = (OUT / "report.md").read_text()
+    for name in FIGURES:
+        assert f"]({name})" in report
+    assert "| 100 % | 2 |" in report and "--quick" in report
 
 
 def test_the_table_has_every_load_and_strategy(table):
@@ -35,3 +57,17 @@ def test_every_effect_points_the_right_way(table, load):
     assert pressure["cv_tex"] < 0.5 * open_loop["cv_tex"]
     assert exhaust["cv_pmax"] <= open_loop["cv_pmax"] * 1.05
     assert pressure["cv_pmax"] <= open_loop["cv_pmax"] * 1.05
+
+
+def test_the_printed_society_figures_meet_the_rules(demo):
+    lines = {line.split(":")[0]: line for line in demo.splitlines()}
+    start = lines["start"]
+    assert float(start.split("idle fluctuation ")[1].split(" %")[0]) < 1.0
+    for label in ("load step 0 → 50 %", "load step 100 → 0 %"):
+        line = lines[label]
+        transient = abs(float(line.split("transient ")[1].split(" %")[0]))
+        recovery = float(line.split("after ")[1].split(" s")[0])
+        assert transient < 10.0 and recovery < 5.0, line
+    dead = lines["dead injector A7 at 30 s"]
+    flagged = float(dead.split("flagged at ")[1].split(" s")[0])
+    assert 30.0 < flagged < 40.0 and "alarm 0, shutdown 0" in dead, dead

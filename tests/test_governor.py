@@ -5,7 +5,7 @@ speed deviation stays within 10 % and the speed is back within 1 % of its settin
 import numpy as np
 import pytest
 
-from pair import RATED_TORQUE, RPM, Pair
+from cuc_cosim import RATED_TORQUE, RPM, Pair
 
 STEP_AT = 12.0
 

@@ -5,7 +5,8 @@ the right way with load."""
 
 import pytest
 
-from pair import RATED_TORQUE, RPM, operating_point
+from cuc_cosim import RATED_TORQUE, RPM
+from cuc_cosim.experiments import operating_point
 
 # load fraction: (BSFC g/kWh, p_max bar, cylinder-outlet T_ex degC, boost bar abs, lambda)
 RANGES = {

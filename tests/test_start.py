@@ -5,7 +5,7 @@ a speed fluctuation under 1 %; the plant starts at ambient pressure with still t
 import numpy as np
 import pytest
 
-from pair import RPM, Pair
+from cuc_cosim import RPM, Pair
 
 
 @pytest.fixture(scope="module")

@@ -7,7 +7,7 @@ it agrees to the explicit-Euler error of the 1 deg step (about 1 % in IMEP)."""
 import numpy as np
 import pytest
 
-from pair import RATED_TORQUE
+from cuc_cosim import RATED_TORQUE
 
 # a constant rated-point command set close to the base map (1500 r/min, 0.79 g per cylinder)
 # on a shaft of very large inertia, so the speed stays at 1500 r/min without a governor

@@ -7,7 +7,7 @@ temperature."""
 import numpy as np
 import pytest
 
-from pair import RATED_TORQUE, RPM, Pair
+from cuc_cosim import RATED_TORQUE, RPM, Pair
 
 IMEP = [f"imep[{k}]" for k in range(1, 21)]
 PMAX = [f"p_max[{k}]" for k in range(1, 21)]

@@ -1,6 +1,7 @@
-"""A fixed-step co-simulation master for the engine and controller FMUs through fmpy: each
-controller output that is an engine input, and each engine output that is a controller input,
-is exchanged at every communication point (Jacobi: both step from the same values)."""
+"""A fixed-step co-simulation master for the engine and controller FMUs through fmpy's
+low-level `FMU2Slave`: each controller output that is an engine input, and each engine output
+that is a controller input, is exchanged at every communication point (Jacobi: both step from
+the same values), through ctypes buffers allocated once."""
 
 import math
 
@@ -51,48 +52,80 @@ class Link:
 class Pair:
     """Engine and controller slaves, initialized and coupled; `run` advances both and records."""
 
-    def __init__(self, engine, controller, engine_values=None, controller_values=None, step=1e-3):
+    def __init__(self, engine, controller, engine_values=None, controller_values=None, step=1e-3, start_request=True):
         self.engine = engine.slave(instance_name="engine")
         self.controller = controller.slave(instance_name="controller")
-        self.step = step
+        self.step_size = step
         # time = segment start + n·h within a segment of constant step, never accumulated
         self.segment_start = 0.0
         self.n = 0
         self.to_engine = Link(self.controller, self.engine, "output", "input")
         self.to_controller = Link(self.engine, self.controller, "output", "input")
-        self.load = lambda t: 0.0
+        # load torque as a function of time (None: the engine keeps the last value set)
+        self.load = None
+        # inputs driven by a function of time, set before every step: (set, component, refs, buffer, f)
+        self.drivers = []
         self.engine.start(values=engine_values or {})
         self.to_controller.transfer()
-        self.controller.start(values={"start_request": True, **(controller_values or {})})
+        values = {"start_request": True, **(controller_values or {})} if start_request else dict(controller_values or {})
+        self.controller.start(values=values)
+
+    def drive(self, name, function):
+        """Sets input `name` of either FMU to `function(t)` before every step from now on."""
+        slave = self.engine if name in self.engine.vars else self.controller
+        v = slave.vars[name]
+        refs = (fmi2ValueReference * 1)(v.valueReference)
+        buffer = (BUFFER[v.type] * 1)()
+        self.drivers.append((getattr(slave.fmu, f"fmi2Set{v.type}"), slave.fmu.component, refs, buffer, function))
 
     @property
     def time(self):
-        return self.segment_start + self.n * self.step
+        return self.segment_start + self.n * self.step_size
 
     def set_step(self, step):
         """Changes the communication step from now on."""
         self.segment_start = self.time
         self.n = 0
-        self.step = step
+        self.step_size = step
+
+    def step(self):
+        """One communication step of both: driven inputs, commands to the engine, both step
+        from the same point, measurements to the controller."""
+        t = self.time
+        for put, component, refs, buffer, function in self.drivers:
+            buffer[0] = function(t)
+            put(component, refs, 1, buffer)
+        if self.load is not None:
+            self.engine.fmu.setReal([self.engine.vr("load_torque")], [self.load(t)])
+        self.to_engine.transfer()
+        self.engine.fmu.fmi2DoStep(self.engine.fmu.component, t, self.step_size, 1)
+        self.controller.fmu.fmi2DoStep(self.controller.fmu.component, t, self.step_size, 1)
+        self.to_controller.transfer()
+        self.n += 1
 
     def run(self, seconds, record=(), every=1):
         """Advances `seconds`; returns {name: array} of the engine's or controller's `record`
         variables every `every` steps (engine names first), with "time"."""
         rows = []
         refs = [(self.engine if n in self.engine.vars else self.controller, n) for n in record]
-        steps = int(round(seconds / self.step))
+        steps = int(round(seconds / self.step_size))
         load_vr = (fmi2ValueReference * 1)(self.engine.vr("load_torque"))
         load = (fmi2Real * 1)()
         engine, controller = self.engine.fmu.component, self.controller.fmu.component
         set_real = self.engine.fmu.fmi2SetReal
         engine_step, controller_step = self.engine.fmu.fmi2DoStep, self.controller.fmu.fmi2DoStep
+        h = self.step_size
         for i in range(steps):
             t = self.time
+            for put, component, driver_refs, buffer, function in self.drivers:
+                buffer[0] = function(t)
+                put(component, driver_refs, 1, buffer)
+            if self.load is not None:
+                load[0] = self.load(t)
+                set_real(engine, load_vr, 1, load)
             self.to_engine.transfer()
-            load[0] = self.load(t)
-            set_real(engine, load_vr, 1, load)
-            engine_step(engine, t, self.step, 1)
-            controller_step(controller, t, self.step, 1)
+            engine_step(engine, t, h, 1)
+            controller_step(controller, t, h, 1)
             self.to_controller.transfer()
             self.n += 1
             if i % every == every - 1:
@@ -110,33 +143,3 @@ class Pair:
     def free(self):
         self.engine.free()
         self.controller.free()
-
-
-RAMP = 4.0
-SETTLE = 16.0
-AVERAGE = 4.0
-
-
-def operating_point(engine, controller, load):
-    """Mean figures at 1500 r/min with `load` x rated torque (ramped in over RAMP s), averaged
-    over AVERAGE s after SETTLE s, with the governor and base map only (`strategy` = 0)."""
-    pair = Pair(engine, controller, controller_values={"strategy": 0}, step=1e-3)
-    pair.load = lambda t: load * RATED_TORQUE * min(t / RAMP, 1.0)
-    try:
-        pair.run(SETTLE)
-        names = ["brake_power", "fuel_mass_flow", "air_mass_flow", "boost_pressure", "engine_speed"]
-        names += [f"p_max[{k}]" for k in range(1, 21)] + [f"T_ex_gas[{k}]" for k in range(1, 21)]
-        d = pair.run(AVERAGE, record=names, every=20)
-    finally:
-        pair.free()
-    power = d["brake_power"].mean()
-    fuel = d["fuel_mass_flow"].mean()
-    return {
-        "power": power,
-        "speed": d["engine_speed"].mean(),
-        "bsfc": fuel * 3.6e9 / power,
-        "p_max": np.mean([d[f"p_max[{k}]"].mean() for k in range(1, 21)]) / 1e5,
-        "t_ex": np.mean([d[f"T_ex_gas[{k}]"].mean() for k in range(1, 21)]) - 273.15,
-        "boost": d["boost_pressure"].mean() / 1e5,
-        "lambda": d["air_mass_flow"].mean() / (fuel * 14.5),
-    }

@@ -1,5 +1,5 @@
 """Slaves of the packed FMUs through fmpy's low-level FMU2Slave, with their log lines captured
-so a test can assert that a refused call was explained, and value lookup by name."""
+(so a caller can show why a call was refused) and value lookup by name."""
 
 import shutil
 import tempfile
@@ -76,7 +76,7 @@ class Unpacked:
 
     def __init__(self, path):
         self.path = path
-        self.dir = tempfile.mkdtemp(prefix="fmu-test-")
+        self.dir = tempfile.mkdtemp(prefix="cuc-cosim-")
         extract(path, self.dir)
         self.md = read_model_description(path)
 
