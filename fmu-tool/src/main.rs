@@ -1,4 +1,5 @@
 //! `fmu-tool xml DIR`: writes the generated model descriptions into DIR (modelDescription/).
+//! `fmu-tool signals FILE`: writes the signal table of both FMUs as Markdown (docs/signals.md).
 //! `fmu-tool pack LIBDIR OUTDIR`: packs both FMUs from the shared libraries built in LIBDIR,
 //! then the pair as `OUTDIR/CUC_System.ssp` with the OSP system files beside it.
 
@@ -23,6 +24,13 @@ fn write_xml(dir: &Path) -> Result<(), String> {
         std::fs::write(&path, model_description(interface)).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         println!("wrote {}", path.display());
     }
+    Ok(())
+}
+
+fn write_signals(path: &Path) -> Result<(), String> {
+    let text = fmi_export::documentation::signals_document(&fmus().map(|(interface, _)| interface));
+    std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    println!("wrote {}", path.display());
     Ok(())
 }
 
@@ -59,8 +67,9 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.iter().map(String::as_str).collect::<Vec<_>>().as_slice() {
         ["xml", dir] => write_xml(&PathBuf::from(dir)),
+        ["signals", file] => write_signals(&PathBuf::from(file)),
         ["pack", lib_dir, out_dir] => pack(&PathBuf::from(lib_dir), &PathBuf::from(out_dir)),
-        _ => Err("usage: fmu-tool xml DIR | fmu-tool pack LIBDIR OUTDIR".into()),
+        _ => Err("usage: fmu-tool xml DIR | fmu-tool signals FILE | fmu-tool pack LIBDIR OUTDIR".into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
