@@ -17,23 +17,23 @@ STATUS = [f"cylinder_status[{k}]" for k in range(1, 21)]
 RATIO = [f"fuel_ratio[{k}]" for k in range(1, 21)]
 
 
-def run(engine, controller, load, strategy, seconds=60.0, events=(), record=(), engine_values=None):
+def run(engine, controller, load, strategy, seconds=60.0, events=(), record=(), engine_values=None, step=1e-3):
     """Runs the pair at `load` with `strategy`; `events` are (time, engine variable, value).
     Returns the cross-cylinder CVs of the last 10 s (`imep`, `pmax`, `tex`) and the recording
     of `record` over the whole run."""
-    pair = Pair(engine, controller, engine_values=engine_values, controller_values={"strategy": strategy}, step=1e-3)
+    pair = Pair(engine, controller, engine_values=engine_values, controller_values={"strategy": strategy}, step=step)
     pair.load = lambda t: load * RATED_TORQUE * min(t / 4.0, 1.0)
     traces = {}
     try:
         t = 0.0
         for at, name, value in sorted(events) + [(seconds - 10.0, None, None)]:
-            chunk = pair.run(at - t, record=list(record), every=50)
+            chunk = pair.run(at - t, record=list(record), every=round(0.05 / step))
             for key, values in chunk.items():
                 traces[key] = np.concatenate([traces.get(key, np.zeros(0)), values])
             t = at
             if name is not None:
                 pair.engine.set(name, value)
-        last = pair.run(seconds - t, record=IMEP + PMAX + TEX + list(record), every=5)
+        last = pair.run(seconds - t, record=IMEP + PMAX + TEX + list(record), every=round(0.005 / step))
     finally:
         pair.free()
     for key in record:
@@ -79,6 +79,14 @@ def test_peak_pressures_and_exhaust_temperatures_become_more_uniform_too(cv, loa
     # p_max falls least: unequal injection rates give unequal peaks at equal IMEP (README)
     assert cv(load, strategy, "pmax") < cv(load, 0, "pmax")
     assert cv(load, strategy, "tex") < 0.5 * cv(load, 0, "tex")
+
+
+def test_both_loops_also_work_at_a_tenth_of_a_millisecond(engine, controller):
+    # the finest communication step of the issue, at rated load
+    open_loop = run(engine, controller, 1.0, 0, step=1e-4)[0]["imep"]
+    exhaust = run(engine, controller, 1.0, 1, step=1e-4)[0]["imep"]
+    pressure = run(engine, controller, 1.0, 2, step=1e-4)[0]["imep"]
+    assert exhaust < 0.1 * open_loop and pressure < 0.05 * open_loop, (open_loop, exhaust, pressure)
 
 
 @pytest.mark.parametrize("load, seed", [(1.0, 1), (0.25, 7)])
