@@ -40,26 +40,44 @@ pub fn rail_setpoint(s: &MapSettings, fuel: f64) -> f64 {
     interpolate(s.map_fuel, s.map_rail_pressure, fuel)
 }
 
-/// Energizing time that delivers `mass` kg through a nominal injector, s.
-pub fn energizing_time(s: &MapSettings, mass: f64, rail_pressure: f64, boost_pressure: f64) -> f64 {
+/// Flow of a nominal injector at the measured rail and boost pressure, kg/s.
+pub fn nominal_flow(s: &MapSettings, rail_pressure: f64, boost_pressure: f64) -> f64 {
+    let difference = (rail_pressure - COMPRESSION_PRESSURE_RATIO * boost_pressure).max(MINIMUM_PRESSURE_DIFFERENCE);
+    s.injector_nominal_flow * (difference / NOMINAL_PRESSURE_DIFFERENCE).sqrt()
+}
+
+fn time_at(s: &MapSettings, mass: f64, flow: f64) -> f64 {
     if mass <= 0.0 {
         return 0.0;
     }
-    let difference = (rail_pressure - COMPRESSION_PRESSURE_RATIO * boost_pressure).max(MINIMUM_PRESSURE_DIFFERENCE);
-    let flow = s.injector_nominal_flow * (difference / NOMINAL_PRESSURE_DIFFERENCE).sqrt();
     (s.injector_dead_time + mass / flow).min(MAXIMUM_DURATION)
 }
 
-/// The pulse spectrum for one cylinder's fuel `cylinder_fuel`; timings follow the engine's
-/// fuel demand `demand`, so a compensated cylinder keeps the map's timing.
-pub fn pulse_spectrum(s: &MapSettings, demand: f64, cylinder_fuel: f64, rail_pressure: f64, boost_pressure: f64) -> PulseSpectrum {
-    let main_soi = interpolate(s.map_fuel, s.map_main_soi, demand);
+/// Energizing time that delivers `mass` kg through a nominal injector, s.
+pub fn energizing_time(s: &MapSettings, mass: f64, rail_pressure: f64, boost_pressure: f64) -> f64 {
+    time_at(s, mass, nominal_flow(s, rail_pressure, boost_pressure))
+}
+
+/// What every cylinder's spectrum shares in one step: the main start from the engine's fuel
+/// demand (a compensated cylinder keeps the map's timing) and the nominal injector flow.
+#[derive(Debug, Clone, Copy)]
+pub struct MapPoint {
+    pub main_soi: f64,
+    pub flow: f64,
+}
+
+pub fn map_point(s: &MapSettings, demand: f64, rail_pressure: f64, boost_pressure: f64) -> MapPoint {
+    MapPoint { main_soi: interpolate(s.map_fuel, s.map_main_soi, demand), flow: nominal_flow(s, rail_pressure, boost_pressure) }
+}
+
+/// The pulse spectrum for one cylinder's fuel `cylinder_fuel` at the step's map point.
+pub fn pulse_spectrum(s: &MapSettings, point: &MapPoint, cylinder_fuel: f64) -> PulseSpectrum {
     let pilot = s.pilot_fuel.min(cylinder_fuel).max(0.0);
     let post = s.post_fuel.min(cylinder_fuel - pilot).max(0.0);
     let main = (cylinder_fuel - pilot - post).max(0.0);
-    let time = |mass| energizing_time(s, mass, rail_pressure, boost_pressure);
+    let time = |mass| time_at(s, mass, point.flow);
     PulseSpectrum {
-        soi: [main_soi + s.pilot_advance, main_soi, main_soi - s.post_delay],
+        soi: [point.main_soi + s.pilot_advance, point.main_soi, point.main_soi - s.post_delay],
         duration: [time(pilot), time(main), time(post)],
     }
 }
@@ -98,11 +116,12 @@ mod tests {
     #[test]
     fn spectrum_splits_the_quantity_and_places_the_pulses() {
         let s = settings();
-        let p = pulse_spectrum(&s, 0.4e-3, 0.4e-3, 1500e5, 3e5);
+        let point = map_point(&s, 0.4e-3, 1500e5, 3e5);
+        let p = pulse_spectrum(&s, &point, 0.4e-3);
         assert_eq!(p.soi, [0.24, 0.0, -0.5]);
         assert!(p.duration[0] > 0.1e-3 && p.duration[1] > p.duration[0] && p.duration[2] == 0.0);
         // a cylinder with less fuel than the pilot gets the pilot only
-        let small = pulse_spectrum(&s, 0.4e-3, 10e-6, 1500e5, 3e5);
+        let small = pulse_spectrum(&s, &point, 10e-6);
         assert_eq!(small.duration[1], 0.0);
         assert!((rail_setpoint(&s, 0.6e-3) - 1900e5).abs() < 1.0);
     }

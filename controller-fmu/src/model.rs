@@ -16,7 +16,7 @@ use crate::exhaust_analysis::{statistics, SensorCheck};
 use crate::fuel_compensation::{temperature_error, CompensationSettings, FuelCompensation};
 use crate::table::interpolate;
 use crate::governor::{Governor, GovernorInputs, GovernorSettings, Phase};
-use crate::injection_map::{pulse_spectrum, rail_setpoint, MapSettings};
+use crate::injection_map::{map_point, pulse_spectrum, rail_setpoint, MapSettings};
 use crate::misfire::MisfireDetection;
 use crate::pressure_loop::{Geometry, ImepMeter};
 use crate::rail_control::RailControl;
@@ -147,8 +147,9 @@ impl ControllerModel {
         };
         let mut soi = [[0.0; CYLINDERS]; 3];
         let mut duration = [[0.0; CYLINDERS]; 3];
+        let point = map_point(&map, governed.fuel, rail_pressure, boost);
         for k in 0..CYLINDERS {
-            let spectrum = pulse_spectrum(&map, governed.fuel, governed.fuel * ratio[k], rail_pressure, boost);
+            let spectrum = pulse_spectrum(&map, &point, governed.fuel * ratio[k]);
             for i in 0..3 {
                 soi[i][k] = spectrum.soi[i];
                 duration[i][k] = spectrum.duration[i];

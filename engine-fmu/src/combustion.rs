@@ -112,7 +112,8 @@ pub fn burn(
     // equation 3: diffusion, mixing rate sqrt(k) / V^(1/3), limited by the oxygen left (F_egr)
     let diffusion = if state.diffusion_fuel > 0.0 {
         let k = state.turbulence + 1.5 * mean_piston_speed * mean_piston_speed;
-        let diffusion_rate = c.diffusion * oxygen_availability * k.sqrt() / volume.cbrt();
+        // V^(-1/3) as exp(-ln V / 3): libm's cbrt costs about twice a log and an exp here
+        let diffusion_rate = c.diffusion * oxygen_availability * k.sqrt() * (-volume.ln() / 3.0).exp();
         state.diffusion_fuel * (diffusion_rate * dt).min(1.0)
     } else {
         0.0

@@ -279,15 +279,14 @@ impl Plant {
             }
         }
         let (shaft_sin, shaft_cos) = self.crank_angle.sin_cos();
+        // the half step's turn, the same for every cylinder: its positions by rotation
+        let (half_sin, half_cos) = (omega * 0.5 * dt).sin_cos();
 
         for k in 0..CYLINDERS {
             let theta = geometry::wrap_cycle(self.crank_angle - self.phase[k]);
             let [phase_sin, phase_cos] = self.phase_sin_cos[k];
-            let g = geometry::kinematics_of(
-                shaft_sin * phase_cos - shaft_cos * phase_sin,
-                shaft_cos * phase_cos + shaft_sin * phase_sin,
-                self.build.rod_ratio,
-            );
+            let (sin, cos) = (shaft_sin * phase_cos - shaft_cos * phase_sin, shaft_cos * phase_cos + shaft_sin * phase_sin);
+            let g = geometry::kinematics_of(sin, cos, self.build.rod_ratio);
             let (p, t, x) = self.gas_state(k, g.volume);
             self.pressure[k] = p;
 
@@ -303,7 +302,7 @@ impl Plant {
                 let half = 0.5 * dt;
                 let first = self.in_cylinder(k, half, self.crank_angle, &g, p, t, x, omega, mean_piston_speed, true, c);
                 self.apply(k, first.mass, first.energy, first.burned);
-                let g_mid = geometry::kinematics(theta + omega * half, self.build.rod_ratio);
+                let g_mid = geometry::kinematics_of(sin * half_cos + cos * half_sin, cos * half_cos - sin * half_sin, self.build.rod_ratio);
                 let (p_mid, t_mid, x_mid) = self.gas_state(k, g_mid.volume);
                 let second =
                     self.in_cylinder(k, half, self.crank_angle + omega * half, &g_mid, p_mid, t_mid, x_mid, omega, mean_piston_speed, true, c);

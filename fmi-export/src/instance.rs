@@ -292,7 +292,26 @@ impl<M: Model> Instance<M> {
     // ---- co-simulation -------------------------------------------------------------------------
 
     fn check_outputs_finite(&mut self, function: &str) -> Result<(), Status> {
-        if let Some(slot) = self.sim.values.real.iter().position(|x| !x.is_finite()) {
+        // only what the model computes (inputs and parameters were checked when set); x·0 is 0
+        // for every finite x and NaN otherwise, and four running sums of it vectorize
+        let real = &self.sim.values.real;
+        let runs = &M::interface().computed_reals;
+        let mut sums = [0.0f64; 4];
+        for run in runs {
+            let mut chunks = real[run.clone()].chunks_exact(4);
+            for chunk in &mut chunks {
+                for i in 0..4 {
+                    sums[i] += chunk[i] * 0.0;
+                }
+            }
+            for (i, x) in chunks.remainder().iter().enumerate() {
+                sums[i] += x * 0.0;
+            }
+        }
+        if sums.iter().sum::<f64>() == 0.0 {
+            return Ok(());
+        }
+        if let Some(slot) = runs.iter().flat_map(|run| run.clone()).find(|&slot| !real[slot].is_finite()) {
             let name = M::interface()
                 .variables
                 .iter()

@@ -24,6 +24,15 @@ fn main() -> Result<(), String> {
     pair.set_step(1e-4);
     let steps = (seconds / 1e-4).round() as u64;
     let start = std::time::Instant::now();
+    measured(&mut pair, steps, pair_mode)?;
+    let wall = start.elapsed().as_secs_f64();
+    eprintln!("{} steps of 1e-4 s: {:.2} µs per step, real-time factor {:.4}", steps, wall / steps as f64 * 1e6, wall / seconds);
+    Ok(())
+}
+
+/// The measured steps (callgrind: `--collect-atstart=no --toggle-collect='*measured*'`).
+#[inline(never)]
+fn measured(pair: &mut Pair, steps: u64, pair_mode: bool) -> Result<(), String> {
     for _ in 0..steps {
         if pair_mode {
             pair.step()?;
@@ -31,7 +40,5 @@ fn main() -> Result<(), String> {
             pair.step_engine()?;
         }
     }
-    let wall = start.elapsed().as_secs_f64();
-    eprintln!("{} steps of 1e-4 s: {:.2} µs per step, real-time factor {:.4}", steps, wall / steps as f64 * 1e6, wall / seconds);
     Ok(())
 }

@@ -14,9 +14,20 @@ pub fn cylinder_name(i: usize) -> String {
 pub const FIRING_ORDER: [usize; CYLINDERS] =
     [0, 16, 1, 14, 3, 12, 5, 10, 7, 11, 9, 13, 8, 15, 6, 17, 4, 19, 2, 18];
 
+/// `FIRING_POSITION[k]`: where cylinder k stands in [`FIRING_ORDER`] (its inverse).
+pub const FIRING_POSITION: [usize; CYLINDERS] = {
+    let mut position = [0; CYLINDERS];
+    let mut i = 0;
+    while i < CYLINDERS {
+        position[FIRING_ORDER[i]] = i;
+        i += 1;
+    }
+    position
+};
+
 /// Position of each cylinder (0-based index) in the firing order, the inverse of [`FIRING_ORDER`].
 pub fn firing_position(cylinder: usize) -> usize {
-    FIRING_ORDER.iter().position(|&c| c == cylinder).expect("cylinder index below 20")
+    FIRING_POSITION[cylinder]
 }
 
 #[cfg(test)]

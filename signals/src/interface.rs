@@ -74,6 +74,9 @@ pub struct Interface {
     pub variables: Vec<Variable>,
     /// `access[vr]`: the compact view of `variables[vr]`.
     pub access: Vec<Access>,
+    /// The Real slots the model computes (outputs and locals), as contiguous runs: what the
+    /// runtime checks for non-finite values after every step.
+    pub computed_reals: Vec<std::ops::Range<usize>>,
     slots: [usize; 3],
     guid: String,
 }
@@ -162,7 +165,15 @@ impl InterfaceBuilder {
                 max: v.signal.max.unwrap_or(f64::INFINITY),
             })
             .collect();
-        Interface { info: self.info, variables: self.variables, access, slots: self.slots, guid }
+        let mut computed_reals: Vec<std::ops::Range<usize>> = Vec::new();
+        let computed = |v: &&Variable| v.var_type() == VarType::Real && matches!(v.causality, Causality::Output | Causality::Local);
+        for v in self.variables.iter().filter(computed) {
+            match computed_reals.last_mut() {
+                Some(run) if run.end == v.slot => run.end += 1,
+                _ => computed_reals.push(v.slot..v.slot + 1),
+            }
+        }
+        Interface { info: self.info, variables: self.variables, access, computed_reals, slots: self.slots, guid }
     }
 }
 
