@@ -250,16 +250,21 @@ impl<M: Model> Instance<M> {
         self.check(Call::Set, function)?;
         let access = &M::interface().access;
         let before_init_end = matches!(self.sim.state, ModelState::Instantiated | ModelState::InitializationMode);
+        // the common case in one branch-free pass; the explaining checks only when it fails
+        let mut fine = true;
         for (vr, value) in vrs.iter().zip(values) {
             let x: f64 = (*value).into();
-            let fine = match access.get(*vr as usize) {
-                Some(a) => a.var_type == t && a.settable && (before_init_end || !a.fixed) && x.is_finite() && x >= a.min && x <= a.max,
+            fine &= match access.get(*vr as usize) {
+                // min and max are finite: NaN and infinities fail the range test
+                Some(a) => (a.var_type == t) & (if before_init_end { a.settable } else { a.tunable }) & (x >= a.min) & (x <= a.max),
                 None => false,
             };
-            if !fine {
+        }
+        if !fine {
+            for (vr, value) in vrs.iter().zip(values) {
                 let v = self.lookup(function, *vr, t)?;
                 self.check_writable(function, v)?;
-                self.check_range(function, v, x)?;
+                self.check_range(function, v, (*value).into())?;
             }
         }
         for (vr, value) in vrs.iter().zip(values) {

@@ -62,6 +62,10 @@ pub struct Access {
     pub settable: bool,
     /// A fixed parameter: settable only before initialization ends.
     pub fixed: bool,
+    /// Writable after initialization: settable and not fixed.
+    pub tunable: bool,
+    /// The physical range; without one, the finite numbers (so the range test also refuses
+    /// infinities and NaN).
     pub min: f64,
     pub max: f64,
 }
@@ -161,8 +165,9 @@ impl InterfaceBuilder {
                 var_type: v.var_type(),
                 settable: matches!(v.causality, Causality::Input | Causality::Parameter),
                 fixed: v.causality == Causality::Parameter && v.variability == Variability::Fixed,
-                min: v.signal.min.unwrap_or(f64::NEG_INFINITY),
-                max: v.signal.max.unwrap_or(f64::INFINITY),
+                tunable: matches!(v.causality, Causality::Input | Causality::Parameter) && v.variability != Variability::Fixed,
+                min: v.signal.min.unwrap_or(f64::MIN),
+                max: v.signal.max.unwrap_or(f64::MAX),
             })
             .collect();
         let mut computed_reals: Vec<std::ops::Range<usize>> = Vec::new();
