@@ -15,7 +15,12 @@ pub struct MarsagliaPolar {
 
 impl MarsagliaPolar {
     pub fn new(seed: i32) -> Self {
-        MarsagliaPolar { uniform: Pcg64Mcg::new(0x2360_ed05_1fc6_5da4_4385_df64_9fcc_f645 ^ (seed as u32 as u128)), spare: None }
+        // the seed spread over all 128 bits: the generator forces its lowest bit to 1, so a seed
+        // XORed in plainly made seeds 2k and 2k+1 the same engine
+        let high = splitmix64(seed as u32 as u64);
+        let low = splitmix64(high);
+        let state = 0x2360_ed05_1fc6_5da4_4385_df64_9fcc_f645 ^ ((high as u128) << 64 | low as u128);
+        MarsagliaPolar { uniform: Pcg64Mcg::new(state), spare: None }
     }
 
     /// U(0, 1) from the top 53 bits.
@@ -42,6 +47,14 @@ impl MarsagliaPolar {
     }
 }
 
+/// SplitMix64's finalizer: a bijection of u64 that scatters neighbouring seeds.
+fn splitmix64(x: u64) -> u64 {
+    let mut z = x.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -58,6 +71,17 @@ mod tests {
         assert!((variance - 1.0).abs() < 0.018, "variance {variance}");
         let within_one = draws.iter().filter(|x| x.abs() < 1.0).count() as f64 / n as f64;
         assert!((within_one - 0.6827).abs() < 0.006, "{within_one}");
+    }
+
+    #[test]
+    fn neighbouring_seeds_give_different_sequences() {
+        // regression: seeds 2k and 2k+1 once gave the same engine
+        let first: Vec<f64> = (0..16).map(|seed| MarsagliaPolar::new(seed).next()).collect();
+        for i in 0..16 {
+            for j in 0..i {
+                assert_ne!(first[i], first[j], "seeds {i} and {j}");
+            }
+        }
     }
 
     #[test]
