@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CHD622V20_Engine" guid="{ee9067ff-91db-c9eb-eb49-46cbe43052dc}" description="Crank-angle-resolved model of the CHD622V20 20-cylinder marine high-speed common-rail diesel engine" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CHD622V20_Engine" guid="{c69b7ba6-4112-c072-6e44-c466b087510d}" description="Crank-angle-resolved model of the CHD622V20 20-cylinder marine high-speed common-rail diesel engine" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CHD622V20_Engine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -1035,6 +1035,12 @@
     </ScalarVariable>
     <ScalarVariable name="T_ex_gas[20]" valueReference="326" description="True mass-averaged exhaust gas temperature at the port of cylinder B10 over its last exhaust stroke" causality="local" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy_residual" valueReference="327" description="Energy bookkeeping of the last completed cycles: the largest cylinder residual of fuel energy less work, wall heat, net enthalpy out and the change of internal energy, relative to the energy that entered (fuel and charge)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass_residual" valueReference="328" description="Mass bookkeeping of the last completed cycles: the largest cylinder residual of mass in less mass out and the change of trapped mass, relative to the mass that entered" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

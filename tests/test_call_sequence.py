@@ -191,3 +191,75 @@ def test_percent_in_a_message_is_harmless(engine):
     refused(s, s.fmu.setDebugLogging, True, ["%s%n%s%d"])
     assert any("%s%n%s%d" in m[2] for m in s.messages)
     s.free()
+
+
+# The FMI 2.0 co-simulation state machine (standard, section 4.2.4): in which states each
+# function may be called. Written from the standard, independently of the FMU's own table.
+SPEC = {
+    "setupExperiment": {"Instantiated"},
+    "enterInitializationMode": {"Instantiated"},
+    "exitInitializationMode": {"InitializationMode"},
+    "doStep": {"StepComplete"},
+    "terminate": {"StepComplete"},
+    "reset": {"Instantiated", "InitializationMode", "StepComplete", "Terminated"},
+    "getReal": {"InitializationMode", "StepComplete", "Terminated"},
+    "getInteger": {"InitializationMode", "StepComplete", "Terminated"},
+    "getBoolean": {"InitializationMode", "StepComplete", "Terminated"},
+    "setReal": {"Instantiated", "InitializationMode", "StepComplete"},
+    "getFMUstate": {"Instantiated", "InitializationMode", "StepComplete", "Terminated"},
+    "getRealStatus": {"StepComplete", "Terminated"},
+}
+STATES = ["Instantiated", "InitializationMode", "StepComplete", "Terminated"]
+
+
+def reach(s, state):
+    """Drives a fresh slave into `state` by the legal sequence."""
+    if state == "Instantiated":
+        return
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    if state == "InitializationMode":
+        return
+    s.fmu.exitInitializationMode()
+    s.fmu.doStep(0.0, 1e-3)
+    if state == "Terminated":
+        s.fmu.terminate()
+
+
+def attempt(s, function):
+    fmu = s.fmu
+    real_input = next(v.valueReference for v in s.md.modelVariables if v.type == "Real" and v.causality == "input")
+    integer = next(v.valueReference for v in s.md.modelVariables if v.type == "Integer")
+    boolean = next(v.valueReference for v in s.md.modelVariables if v.type == "Boolean")
+    calls = {
+        "setupExperiment": lambda: fmu.setupExperiment(startTime=0.0),
+        "enterInitializationMode": fmu.enterInitializationMode,
+        "exitInitializationMode": fmu.exitInitializationMode,
+        "doStep": lambda: fmu.doStep(1e-3, 1e-3),
+        "terminate": fmu.terminate,
+        "reset": fmu.reset,
+        "getReal": lambda: fmu.getReal([real_input]),
+        "getInteger": lambda: fmu.getInteger([integer]),
+        "getBoolean": lambda: fmu.getBoolean([boolean]),
+        "setReal": lambda: fmu.setReal([real_input], [s.md.modelVariables[real_input].start and float(s.md.modelVariables[real_input].start) or 0.0]),
+        "getFMUstate": lambda: fmu.freeFMUstate(fmu.getFMUstate()),
+        "getRealStatus": lambda: fmu.getRealStatus(2),
+    }
+    try:
+        calls[function]()
+        return True
+    except FMICallException:
+        return False
+
+
+@pytest.mark.parametrize("state", STATES)
+@pytest.mark.parametrize("function", sorted(SPEC))
+def test_every_call_in_every_state_follows_the_standard(either, state, function):
+    s = either.slave()
+    reach(s, state)
+    before = len(s.messages)
+    accepted = attempt(s, function)
+    assert accepted == (state in SPEC[function]), f"{function} in {state}: accepted {accepted}"
+    if not accepted:
+        assert any(m[0] >= 3 and function[0:3] in m[2] or "not allowed" in m[2] for m in s.messages[before:]), "refused with a log line"
+    s.free()

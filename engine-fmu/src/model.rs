@@ -69,6 +69,9 @@ pub fn write_outputs(plant: &Plant, values: &mut Values, p: &EnginePorts) {
     values.reals_mut(p.p_max).copy_from_slice(&plant.results.p_max);
     values.reals_mut(p.fuel_mass).copy_from_slice(&plant.results.fuel_mass);
     values.reals_mut(p.exhaust_gas_temperature).copy_from_slice(&plant.results.exhaust_gas_temperature);
+    let largest = |residuals: &[f64; CYLINDERS]| residuals.iter().copied().fold(0.0f64, |a, r| if r.abs() > a.abs() { r } else { a });
+    values.set_real(p.energy_residual, largest(&plant.results.energy_residual));
+    values.set_real(p.mass_residual, largest(&plant.results.mass_residual));
 }
 
 impl EngineModel {

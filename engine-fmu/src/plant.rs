@@ -66,6 +66,9 @@ pub struct CycleResults {
     pub p_max: [f64; CYLINDERS],
     pub fuel_mass: [f64; CYLINDERS],
     pub exhaust_gas_temperature: [f64; CYLINDERS],
+    /// energy and mass bookkeeping of the cycle, relative to what entered (0: it closes)
+    pub energy_residual: [f64; CYLINDERS],
+    pub mass_residual: [f64; CYLINDERS],
 }
 
 /// Running sums of one cylinder's current cycle (energy bookkeeping and results).
@@ -198,6 +201,8 @@ impl Plant {
                 p_max: [p_receiver; CYLINDERS],
                 fuel_mass: [0.0; CYLINDERS],
                 exhaust_gas_temperature: [if running { 700.0 } else { ambient_temperature }; CYLINDERS],
+                energy_residual: [0.0; CYLINDERS],
+                mass_residual: [0.0; CYLINDERS],
             },
             wall_heat_load: [if running { 0.7 } else { 0.0 }; CYLINDERS],
             cycle_start_time: [f64::NAN; CYLINDERS],
@@ -568,6 +573,12 @@ impl Plant {
         if s.exhaust_mass > 0.0 {
             self.results.exhaust_gas_temperature[k] = s.exhaust_mass_temperature / s.exhaust_mass;
         }
+        // what entered less what left and what stayed: zero up to the integration error
+        let energy_in = s.fuel_energy + s.enthalpy_in;
+        let energy_left = s.work + s.wall_heat + s.enthalpy_out + (self.energy[k] - s.energy_at_start);
+        self.results.energy_residual[k] = if energy_in > 0.0 { (energy_in - energy_left) / energy_in } else { 0.0 };
+        let mass_left = s.mass_out + (self.mass[k] - s.mass_at_start);
+        self.results.mass_residual[k] = if s.mass_in > 0.0 { (s.mass_in - mass_left) / s.mass_in } else { 0.0 };
         let cycle_time = self.time - self.cycle_start_time[k];
         if cycle_time.is_finite() {
             self.wall_heat_load[k] = heat_transfer::next_heat_load(self.wall_heat_load[k], s.wall_heat, cycle_time);

@@ -86,6 +86,10 @@ fn a_fired_cycle_balances_energy_and_mass() {
         assert!(steady.abs() < 0.01 * s.fuel_energy, "cylinder {k}: steady residual {steady}");
         let mass_residual = s.mass_in - s.mass_out - mass_change;
         assert!(mass_residual.abs() < 1e-3 * s.mass_in, "cylinder {k}: mass residual {mass_residual}");
+        // the FMU's bookkeeping locals say the same, relative to what entered
+        let entered = s.fuel_energy + s.enthalpy_in;
+        assert!((plant.results.energy_residual[k] - residual / entered).abs() < 1e-9, "cylinder {k}");
+        assert!((plant.results.mass_residual[k] - mass_residual / s.mass_in).abs() < 1e-9, "cylinder {k}");
     }
 }
 

@@ -288,6 +288,18 @@ pub const T_EX_GAS: Signal = Signal::real(
     "True mass-averaged exhaust gas temperature at the port of cylinder {cyl} over its last exhaust stroke",
 )
 .per_cylinder();
+pub const ENERGY_RESIDUAL: Signal = Signal::real(
+    "energy_residual",
+    ONE,
+    0.0,
+    "Energy bookkeeping of the last completed cycles: the largest cylinder residual of fuel energy less work, wall heat, net enthalpy out and the change of internal energy, relative to the energy that entered (fuel and charge)",
+);
+pub const MASS_RESIDUAL: Signal = Signal::real(
+    "mass_residual",
+    ONE,
+    0.0,
+    "Mass bookkeeping of the last completed cycles: the largest cylinder residual of mass in less mass out and the change of trapped mass, relative to the mass that entered",
+);
 
 /// The engine's ports: where the model finds each signal.
 #[derive(Debug, Clone, Copy)]
@@ -337,6 +349,8 @@ pub struct EnginePorts {
     pub p_max: Port,
     pub fuel_mass: Port,
     pub exhaust_gas_temperature: Port,
+    pub energy_residual: Port,
+    pub mass_residual: Port,
 }
 
 pub const MODEL_INFO: ModelInfo = ModelInfo {
@@ -398,6 +412,8 @@ fn build() -> (Interface, EnginePorts) {
         p_max: b.add(P_MAX, Causality::Local),
         fuel_mass: b.add(FUEL_MASS, Causality::Local),
         exhaust_gas_temperature: b.add(T_EX_GAS, Causality::Local),
+        energy_residual: b.add(ENERGY_RESIDUAL, Causality::Local),
+        mass_residual: b.add(MASS_RESIDUAL, Causality::Local),
     };
     (b.build(), ports)
 }

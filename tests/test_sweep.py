@@ -1,0 +1,99 @@
+"""A small sweep on a Dask LocalCluster (two workers, 8 variants: 4 engines x 2 strategies,
+short runs with a quick compensation): every variant's row arrives exactly once, a variant's
+result does not depend on which worker ran it (rerun here in this process, it gives the same
+row), a resumed sweep runs only what is missing, and the summary and the figure come out with
+the loops better than the open-loop spread they started from."""
+
+import csv
+import json
+
+import pytest
+
+from cuc_cosim import sweep
+
+METRICS = ["cv_imep_before", "cv_imep_after", "cv_pmax_after", "cv_tex_after", "fuel_ratio_min", "fuel_ratio_max", "fuel_ratios", "misfire_flags"]
+
+
+@pytest.fixture(scope="module")
+def spec(tmp_path_factory):
+    out = tmp_path_factory.mktemp("sweep")
+    spec = dict(sweep.DEFAULTS)
+    spec.update(
+        {
+            "name": "test",
+            "engines": 4,
+            "seed": 11,
+            "loads": [1.0],
+            "strategies": [1, 2],
+            "stop_time": 24.0,
+            "window": 4.0,
+            "injector_spread": 0.03,
+            "controller_parameters": {"exhaust_valid_delay": 4.0, "compensation_interval": 3.0, "pressure_interval": 2.0},
+            "output": str(out / "results.csv"),
+        }
+    )
+    (out / "spec.json").write_text(json.dumps(spec))
+    return spec
+
+
+def rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+@pytest.fixture(scope="module")
+def swept(spec):
+    ran = sweep.run(spec, workers=2)
+    return ran, rows(spec["output"])
+
+
+def test_every_variant_arrives_once(swept):
+    ran, results = swept
+    assert ran == 8
+    assert sorted(int(r["variant"]) for r in results) == list(range(8))
+    assert {(int(r["engine"]), int(r["strategy"])) for r in results} == {(e, s) for e in range(4) for s in (1, 2)}
+
+
+def test_a_variant_does_not_depend_on_its_worker(spec, swept):
+    _, results = swept
+    for variant in (0, 5):
+        here = sweep.run_variant(spec, sweep.variants(spec)[variant])
+        there = next(r for r in results if int(r["variant"]) == variant)
+        for key in METRICS:
+            written = there[key]
+            assert str(here[key]) == written or float(here[key]) == float(written), (variant, key, here[key], written)
+
+
+def test_the_loops_improve_every_engine(swept):
+    _, results = swept
+    for r in results:
+        assert float(r["cv_imep_after"]) < 0.5 * float(r["cv_imep_before"]), r["variant"]
+        assert int(r["misfire_flags"]) == 0
+
+
+def test_a_resumed_sweep_runs_only_what_is_missing(spec, swept):
+    _, results = swept
+    kept = [r for r in results if int(r["variant"]) not in (2, 6)]
+    with open(spec["output"], "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(results[0]))
+        writer.writeheader()
+        writer.writerows(kept)
+    assert sweep.run(spec, workers=2) == 2
+    again = rows(spec["output"])
+    assert sorted(int(r["variant"]) for r in again) == list(range(8))
+    assert sweep.run(spec, workers=2) == 0, "nothing left to run"
+
+
+def test_the_summary_has_every_group_and_a_figure(spec, swept, tmp_path):
+    figure = tmp_path / "sweep.png"
+    table = sweep.summary(spec["output"], str(figure))
+    assert [(t["strategy"], t["variants"]) for t in table] == [(1, 4), (2, 4)]
+    assert all(t["median"] <= t["p95"] <= t["worst"] for t in table)
+    assert figure.read_bytes().startswith(b"\x89PNG")
+
+
+def test_a_bad_definition_is_refused_with_the_reason(tmp_path):
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps({"engines": 2, "enigne_count": 3}))
+    with pytest.raises(ValueError, match="enigne_count"):
+        sweep.load_spec(path)
