@@ -97,3 +97,12 @@ def test_a_bad_definition_is_refused_with_the_reason(tmp_path):
     path.write_text(json.dumps({"engines": 2, "enigne_count": 3}))
     with pytest.raises(ValueError, match="enigne_count"):
         sweep.load_spec(path)
+
+
+def test_a_failing_variant_is_reported_and_the_others_are_kept(spec, tmp_path):
+    # strategy 7 does not exist: the controller FMU refuses it, so those variants fail (twice)
+    broken = dict(spec, engines=2, strategies=[1, 7], output=str(tmp_path / "broken.csv"))
+    with pytest.raises(RuntimeError, match="2 of 4 variants failed"):
+        sweep.run(broken, workers=2)
+    kept = rows(broken["output"])
+    assert sorted(int(r["strategy"]) for r in kept) == [1, 1]

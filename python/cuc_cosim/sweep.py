@@ -213,8 +213,14 @@ def run(spec, scheduler=None, workers=None, progress=sys.stderr):
             if new_file:
                 writer.writeheader()
             count = 0
+            failures = []
             for future in as_completed(futures):
-                row = future.result()
+                try:
+                    row = future.result()
+                except Exception as e:  # a task that failed twice: reported, the others go on
+                    failures.append(str(e))
+                    print(f"\nfailed after a retry: {e}", file=progress)
+                    continue
                 writer.writerow({k: row[k] for k in COLUMNS})
                 f.flush()
                 count += 1
@@ -226,6 +232,8 @@ def run(spec, scheduler=None, workers=None, progress=sys.stderr):
         client.close()
         if cluster is not None:
             cluster.close()
+    if failures:
+        raise RuntimeError(f"{len(failures)} of {len(todo)} variants failed (run again to retry them): {failures[0]}")
     return count
 
 
