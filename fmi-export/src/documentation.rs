@@ -6,6 +6,16 @@ use signals::{Causality, Interface};
 
 use crate::model_description::{causality_name, escape, variability_name};
 
+/// The interface's variables by causality, in the order the documents list them (empty
+/// sections left out).
+fn sections(interface: &Interface) -> Vec<(&'static str, Vec<&signals::Variable>)> {
+    [("Inputs", Causality::Input), ("Outputs", Causality::Output), ("Parameters", Causality::Parameter), ("Local variables", Causality::Local)]
+        .into_iter()
+        .map(|(title, causality)| (title, interface.variables.iter().filter(|v| v.causality == causality).collect::<Vec<_>>()))
+        .filter(|(_, vars)| !vars.is_empty())
+        .collect()
+}
+
 pub fn index_html(interface: &Interface) -> String {
     let info = &interface.info;
     let mut html = String::new();
@@ -19,16 +29,7 @@ Per-cylinder variables are indexed 1..20: A1..A10 are 1..10, B1..B10 are 11..20.
         description = escape(info.description),
         guid = interface.guid()
     );
-    for (title, causality) in [
-        ("Inputs", Causality::Input),
-        ("Outputs", Causality::Output),
-        ("Parameters", Causality::Parameter),
-        ("Local variables", Causality::Local),
-    ] {
-        let vars: Vec<_> = interface.variables.iter().filter(|v| v.causality == causality).collect();
-        if vars.is_empty() {
-            continue;
-        }
+    for (title, vars) in sections(interface) {
         let _ = write!(
             html,
             "<h2>{title} ({})</h2>\n<table>\n<tr><th>name</th><th>value reference</th><th>type</th><th>unit</th><th>display unit</th><th>causality</th><th>variability</th><th>start</th><th>range</th><th>description</th></tr>\n",
@@ -69,16 +70,7 @@ pub fn signal_table_markdown(interface: &Interface) -> String {
     let info = &interface.info;
     let mut md = String::new();
     let _ = writeln!(md, "## {} ({} variables)\n\n{}\n", info.model_name, interface.variables.len(), info.description);
-    for (title, causality) in [
-        ("Inputs", Causality::Input),
-        ("Outputs", Causality::Output),
-        ("Parameters", Causality::Parameter),
-        ("Local variables", Causality::Local),
-    ] {
-        let vars: Vec<_> = interface.variables.iter().filter(|v| v.causality == causality).collect();
-        if vars.is_empty() {
-            continue;
-        }
+    for (title, vars) in sections(interface) {
         let _ = writeln!(md, "### {title} ({})\n", vars.len());
         md.push_str("| name | value references | type | unit | start | range | description |\n|---|---|---|---|---|---|---|\n");
         let mut i = 0;
