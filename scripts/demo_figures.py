@@ -2,14 +2,13 @@
 steps at rated speed (19b), per-cylinder IMEP, p_max and exhaust temperature at rated load for
 the three strategies (20), and the CV of each against load (21)."""
 
-import math
-
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-RPM = math.pi / 30.0
+from cuc_cosim import RPM  # noqa: E402
+
 CYLINDER_NAMES = [f"A{k}" for k in range(1, 11)] + [f"B{k}" for k in range(1, 11)]
 STRATEGY_NAMES = {0: "open loop (0)", 1: "exhaust temperature (1)", 2: "cylinder pressure (2)"}
 COLOURS = {0: "#7f7f7f", 1: "#d95f02", 2: "#1b9e77"}

@@ -10,9 +10,10 @@ import pathlib
 import subprocess
 import sys
 
+from cuc_cosim import RATED_TORQUE
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 OUT = ROOT / "out"
-RATED_TORQUE = 22_920.0
 MASTERS = {
     "native": [str(ROOT / "target" / "release" / "cuc-master")],
     "fmpy": [sys.executable, "-m", "cuc_cosim"],
@@ -30,12 +31,6 @@ def run(scenario, name, master="native"):
     if done.returncode != 0:
         raise RuntimeError(f"{name}: {done.stderr.strip().splitlines()[-1] if done.stderr.strip() else 'failed'}")
     return read(OUT / f"{name}.csv")
-
-
-def run_file(path, master="native"):
-    """Runs a scenario file of master/scenarios/ (its output renamed into out/)."""
-    path = pathlib.Path(path)
-    return run(json.loads(path.read_text()), path.stem, master)
 
 
 def run_all(jobs, master="native"):

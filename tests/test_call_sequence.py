@@ -228,7 +228,7 @@ def reach(s, state):
 
 def attempt(s, function):
     fmu = s.fmu
-    real_input = next(v.valueReference for v in s.md.modelVariables if v.type == "Real" and v.causality == "input")
+    real_input = next(v for v in s.md.modelVariables if v.type == "Real" and v.causality == "input")
     integer = next(v.valueReference for v in s.md.modelVariables if v.type == "Integer")
     boolean = next(v.valueReference for v in s.md.modelVariables if v.type == "Boolean")
     calls = {
@@ -238,10 +238,10 @@ def attempt(s, function):
         "doStep": lambda: fmu.doStep(1e-3, 1e-3),
         "terminate": fmu.terminate,
         "reset": fmu.reset,
-        "getReal": lambda: fmu.getReal([real_input]),
+        "getReal": lambda: fmu.getReal([real_input.valueReference]),
         "getInteger": lambda: fmu.getInteger([integer]),
         "getBoolean": lambda: fmu.getBoolean([boolean]),
-        "setReal": lambda: fmu.setReal([real_input], [s.md.modelVariables[real_input].start and float(s.md.modelVariables[real_input].start) or 0.0]),
+        "setReal": lambda: fmu.setReal([real_input.valueReference], [float(real_input.start)]),
         "getFMUstate": lambda: fmu.freeFMUstate(fmu.getFMUstate()),
         "getRealStatus": lambda: fmu.getRealStatus(2),
     }

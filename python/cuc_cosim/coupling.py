@@ -65,6 +65,12 @@ class Pair:
         self.load = None
         # inputs driven by a function of time, set before every step: (set, component, refs, buffer, f)
         self.drivers = []
+        # the C functions, components and buffers every step uses, looked up once
+        self._engine_component, self._controller_component = self.engine.fmu.component, self.controller.fmu.component
+        self._set_engine_real = self.engine.fmu.fmi2SetReal
+        self._engine_step, self._controller_step = self.engine.fmu.fmi2DoStep, self.controller.fmu.fmi2DoStep
+        self._load_vr = (fmi2ValueReference * 1)(self.engine.vr("load_torque"))
+        self._load = (fmi2Real * 1)()
         self.engine.start(values=engine_values or {})
         self.to_controller.transfer()
         values = {"start_request": True, **(controller_values or {})} if start_request else dict(controller_values or {})
@@ -96,10 +102,11 @@ class Pair:
             buffer[0] = function(t)
             put(component, refs, 1, buffer)
         if self.load is not None:
-            self.engine.fmu.setReal([self.engine.vr("load_torque")], [self.load(t)])
+            self._load[0] = self.load(t)
+            self._set_engine_real(self._engine_component, self._load_vr, 1, self._load)
         self.to_engine.transfer()
-        self.engine.fmu.fmi2DoStep(self.engine.fmu.component, t, self.step_size, 1)
-        self.controller.fmu.fmi2DoStep(self.controller.fmu.component, t, self.step_size, 1)
+        self._engine_step(self._engine_component, t, self.step_size, 1)
+        self._controller_step(self._controller_component, t, self.step_size, 1)
         self.to_controller.transfer()
         self.n += 1
 
@@ -108,26 +115,8 @@ class Pair:
         variables every `every` steps (engine names first), with "time"."""
         rows = []
         refs = [(self.engine if n in self.engine.vars else self.controller, n) for n in record]
-        steps = int(round(seconds / self.step_size))
-        load_vr = (fmi2ValueReference * 1)(self.engine.vr("load_torque"))
-        load = (fmi2Real * 1)()
-        engine, controller = self.engine.fmu.component, self.controller.fmu.component
-        set_real = self.engine.fmu.fmi2SetReal
-        engine_step, controller_step = self.engine.fmu.fmi2DoStep, self.controller.fmu.fmi2DoStep
-        h = self.step_size
-        for i in range(steps):
-            t = self.time
-            for put, component, driver_refs, buffer, function in self.drivers:
-                buffer[0] = function(t)
-                put(component, driver_refs, 1, buffer)
-            if self.load is not None:
-                load[0] = self.load(t)
-                set_real(engine, load_vr, 1, load)
-            self.to_engine.transfer()
-            engine_step(engine, t, h, 1)
-            controller_step(controller, t, h, 1)
-            self.to_controller.transfer()
-            self.n += 1
+        for i in range(int(round(seconds / self.step_size))):
+            self.step()
             if i % every == every - 1:
                 rows.append([self.time] + [s.get(name) for s, name in refs])
         data = np.array(rows) if rows else np.zeros((0, len(record) + 1))

@@ -27,8 +27,9 @@ import sys
 import tempfile
 import time
 
+from .coupling import RATED_TORQUE
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-RATED_TORQUE = 22_920.0
 CYLINDERS = range(1, 21)
 # the paper's bar: residual CV of IMEP of the exhaust-temperature loop at most 0.199 %
 PAPER_BAR = 0.00199
@@ -94,8 +95,8 @@ def variants(spec):
     return out
 
 
-def scenario(spec, v, output):
-    values, faults = engine(spec, v["engine"])
+def scenario(spec, v, values, faults, output):
+    """The scenario of variant `v` for its engine's parameter `values` and sensor `faults`."""
     events = [{"time": 1.0, "variable": f"thermocouple_fault[{k}]", "value": f} for k, f in zip(CYLINDERS, faults) if f]
     names = [f"{g}[{k}]" for g in ("imep", "p_max", "T_ex", "fuel_ratio", "cylinder_status") for k in CYLINDERS]
     return {
@@ -118,10 +119,11 @@ def _cv(recording, group, rows):
 def run_variant(spec, v):
     """Runs one variant and returns its row (parameters and metrics)."""
     started = time.perf_counter()
+    values, faults = engine(spec, v["engine"])
     with tempfile.TemporaryDirectory(prefix="cuc-sweep-") as tmp:
         output = pathlib.Path(tmp) / "run.csv"
         path = pathlib.Path(tmp) / "scenario.json"
-        path.write_text(json.dumps(scenario(spec, v, output)))
+        path.write_text(json.dumps(scenario(spec, v, values, faults, output)))
         if spec["master"] == "native":
             command = [str(ROOT / "target" / "release" / "cuc-master"), str(path)]
         else:
@@ -138,7 +140,6 @@ def run_variant(spec, v):
     # before: the open-loop spread once the load is in (4..10 s, before any compensation step)
     before = [i for i, x in enumerate(t) if 6.0 <= x < min(10.0, end)]
     after = [i for i, x in enumerate(t) if x > end - window]
-    values, faults = engine(spec, v["engine"])
     deviations = [values[f"injector_deviation[{k}]"] for k in CYLINDERS]
     mean_dev = sum(deviations) / 20
     ratios = [recording[f"fuel_ratio[{k}]"][-1] for k in CYLINDERS]
