@@ -59,7 +59,8 @@ pub struct CombustionState {
     pub injecting_started: bool,
 }
 
-/// Fuel burned in `dt`, kg, after adding `injected` kg at spray velocity `spray_velocity`.
+/// Fuel burned in `dt`, kg, after adding `injected` kg at spray velocity `spray_velocity`
+/// (`ln_volume`, the log of the cylinder volume, is only read once ignited, with fuel left).
 #[inline]
 #[allow(clippy::too_many_arguments)]
 pub fn burn(
@@ -70,7 +71,7 @@ pub fn burn(
     spray_velocity: f64,
     pressure: f64,
     temperature: f64,
-    volume: f64,
+    ln_volume: f64,
     charge_mass: f64,
     oxygen_availability: f64,
     mean_piston_speed: f64,
@@ -113,7 +114,7 @@ pub fn burn(
     let diffusion = if state.diffusion_fuel > 0.0 {
         let k = state.turbulence + 1.5 * mean_piston_speed * mean_piston_speed;
         // V^(-1/3) as exp(-ln V / 3): libm's cbrt costs about twice a log and an exp here
-        let diffusion_rate = c.diffusion * oxygen_availability * k.sqrt() * (-volume.ln() / 3.0).exp();
+        let diffusion_rate = c.diffusion * oxygen_availability * k.sqrt() * (-ln_volume / 3.0).exp();
         state.diffusion_fuel * (diffusion_rate * dt).min(1.0)
     } else {
         0.0

@@ -22,14 +22,15 @@ const REYNOLDS_EXPONENT: f64 = 0.783 - 1.0;
 /// Temperature, K, of gas that left the cylinder at `temperature` with mass flow `mass_flow`
 /// kg/s, after the ports. With h A / (ṁ cp) and Re = 4 ṁ / (π d μ) the number of transfer
 /// units is 0.0483 · 4 L / (Pr d) · Re^-0.217, independent of the gas properties but μ;
-/// Re's power is built from logarithms (no powf in the integration loop).
+/// Re's power is built from logarithms (no powf in the integration loop); `ln_temperature` is
+/// the cylinder's, taken once per step for the wall heat transfer too.
 #[inline]
-pub fn outlet_temperature(temperature: f64, mass_flow: f64) -> f64 {
+pub fn outlet_temperature(temperature: f64, ln_temperature: f64, mass_flow: f64) -> f64 {
     if mass_flow <= 0.0 || temperature <= PORT_WALL_TEMPERATURE {
         return temperature;
     }
     let per_port = mass_flow / PORTS;
-    let ln_viscosity = VISCOSITY_COEFFICIENT.ln() + VISCOSITY_EXPONENT * temperature.ln();
+    let ln_viscosity = VISCOSITY_COEFFICIENT.ln() + VISCOSITY_EXPONENT * ln_temperature;
     let ln_reynolds = ((4.0 / (std::f64::consts::PI * PORT_DIAMETER)) * per_port).ln() - ln_viscosity;
     // turbulent correlation: not below the laminar-turbulent transition
     let ln_reynolds = ln_reynolds.max(2300f64.ln());
@@ -50,11 +51,11 @@ mod tests {
     #[test]
     fn ports_cool_blowdown_gas_by_tens_of_kelvin() {
         // rated: about 0.8 kg/s mean exhaust flow per cylinder at 900 K
-        let drop = 900.0 - outlet_temperature(900.0, 0.8);
+        let drop = 900.0 - outlet_temperature(900.0, 900f64.ln(), 0.8);
         assert!((20.0..60.0).contains(&drop), "{drop} K");
         // a stronger flow is cooled less (NTU falls as Re^-0.217); no flow, no change
-        assert!(900.0 - outlet_temperature(900.0, 3.0) < drop);
-        assert_eq!(outlet_temperature(900.0, 0.0), 900.0);
+        assert!(900.0 - outlet_temperature(900.0, 900f64.ln(), 3.0) < drop);
+        assert_eq!(outlet_temperature(900.0, 900f64.ln(), 0.0), 900.0);
     }
 
     #[test]
@@ -68,6 +69,6 @@ mod tests {
         let h = 0.0483 * re.powf(0.783) * mu * cp / 0.7 / 0.045;
         let ntu = h * std::f64::consts::PI * 0.045 * 0.25 / (per_port * cp);
         let expected = 420.0 + (temperature - 420.0) * (-ntu).exp();
-        assert!((outlet_temperature(temperature, flow) - expected).abs() < 1e-9);
+        assert!((outlet_temperature(temperature, temperature.ln(), flow) - expected).abs() < 1e-9);
     }
 }

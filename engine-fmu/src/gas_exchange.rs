@@ -47,46 +47,77 @@ pub fn valves_closed(theta: f64) -> bool {
     theta >= INTAKE_CLOSES || theta <= EXHAUST_OPENS
 }
 
+/// One side of an orifice: pressure, its logarithm, temperature, γ and, where the side is a
+/// plenum, ln(2/(γ+1)) taken once per step (NaN: work it out when this side is upstream).
+/// The logarithms of the pressures give the ratio's without a further `ln` per valve.
+#[derive(Debug, Clone, Copy)]
+pub struct FlowSide {
+    pub pressure: f64,
+    pub ln_pressure: f64,
+    pub temperature: f64,
+    pub gamma: f64,
+    pub ln_critical_base: f64,
+}
+
+impl FlowSide {
+    /// A side whose state stays fixed over many flows (a plenum over one step).
+    pub fn plenum(pressure: f64, temperature: f64, gamma: f64) -> Self {
+        FlowSide { pressure, ln_pressure: pressure.ln(), temperature, gamma, ln_critical_base: critical_base_ln(gamma) }
+    }
+}
+
+/// ln(2/(γ+1)), the base of the critical pressure ratio (2/(γ+1))^(γ/(γ−1)).
+#[inline]
+fn critical_base_ln(gamma: f64) -> f64 {
+    (2.0 / (gamma + 1.0)).ln()
+}
+
 /// Isentropic flow through an orifice of effective area `area`, kg/s, positive from the
 /// upstream side (p_up, T_up) to the downstream pressure p_down; choked below the critical
 /// pressure ratio. Near equal pressures the flow is linearized so explicit steps stay stable.
-/// The powers of the pressure ratio are built from one logarithm (powf is the costliest call
-/// in the plant: performance-notes.md).
 #[inline]
 pub fn orifice_flow(area: f64, p_up: f64, t_up: f64, p_down: f64, gamma: f64) -> f64 {
     let ratio = (p_down / p_up).clamp(0.0, 1.0);
-    let ln_critical_base = (2.0 / (gamma + 1.0)).ln();
+    orifice_flow_of_ratio(area, p_up, t_up, ratio, ratio.ln(), gamma, critical_base_ln(gamma))
+}
+
+/// The same from the pressure ratio, its logarithm and ln(2/(γ+1)): the powers of the ratio
+/// are built from logarithms (powf is the costliest call in the plant: performance-notes.md).
+#[inline]
+fn orifice_flow_of_ratio(area: f64, p_up: f64, t_up: f64, ratio: f64, ln_ratio: f64, gamma: f64, ln_critical_base: f64) -> f64 {
     // critical ratio (2/(γ+1))^(γ/(γ−1)), compared in logarithms
     let ln_critical = gamma / (gamma - 1.0) * ln_critical_base;
-    let g = if ratio <= 0.0 || ratio.ln() <= ln_critical {
+    let g = if ratio <= 0.0 || ln_ratio <= ln_critical {
         (gamma * ((gamma + 1.0) / (gamma - 1.0) * ln_critical_base).exp()).sqrt()
     } else if ratio > 0.995 {
         // Ψ(r) → 0 like sqrt(1 − r); blend linearly to zero over the last half percent
         let at = 0.995f64;
-        psi(at, gamma) * (1.0 - ratio) / (1.0 - at)
+        psi(at, at.ln(), gamma) * (1.0 - ratio) / (1.0 - at)
     } else {
-        psi(ratio, gamma)
+        psi(ratio, ln_ratio, gamma)
     };
     area * p_up / (gas::GAS_CONSTANT * t_up).sqrt() * g
 }
 
-/// Ψ = sqrt(2γ/(γ−1) (r^(2/γ) − r^((γ+1)/γ))), with r^(1/γ) from one ln and one exp.
+/// Ψ = sqrt(2γ/(γ−1) (r^(2/γ) − r^((γ+1)/γ))), with r^(1/γ) from ln r and one exp.
 #[inline]
-fn psi(ratio: f64, gamma: f64) -> f64 {
-    let root = (ratio.ln() / gamma).exp();
+fn psi(ratio: f64, ln_ratio: f64, gamma: f64) -> f64 {
+    let root = (ln_ratio / gamma).exp();
     (2.0 * gamma / (gamma - 1.0) * (root * root - ratio * root)).max(0.0).sqrt()
 }
 
-/// Signed flow from side a to side b through one orifice.
+/// Signed flow from side a to side b through one orifice, kg/s.
 #[inline]
-pub fn signed_flow(area: f64, p_a: f64, t_a: f64, g_a: f64, p_b: f64, t_b: f64, g_b: f64) -> f64 {
+pub fn signed_flow(area: f64, a: &FlowSide, b: &FlowSide) -> f64 {
     if area <= 0.0 {
-        0.0
-    } else if p_a >= p_b {
-        orifice_flow(area, p_a, t_a, p_b, g_a)
-    } else {
-        -orifice_flow(area, p_b, t_b, p_a, g_b)
+        return 0.0;
     }
+    let (up, down, sign) = if a.pressure >= b.pressure { (a, b, 1.0) } else { (b, a, -1.0) };
+    let ratio = (down.pressure / up.pressure).clamp(0.0, 1.0);
+    // ln of the clamped ratio: the difference of the logs, at most 0 (−∞ for a vacuum)
+    let ln_ratio = (down.ln_pressure - up.ln_pressure).min(0.0);
+    let ln_critical_base = if up.ln_critical_base.is_nan() { critical_base_ln(up.gamma) } else { up.ln_critical_base };
+    sign * orifice_flow_of_ratio(area, up.pressure, up.temperature, ratio, ln_ratio, up.gamma, ln_critical_base)
 }
 
 /// A gas volume filled and emptied by flows: mass, internal energy, burned-gas mass.
@@ -147,7 +178,10 @@ mod tests {
         let textbook = 0.0404 * 1e-4 * 2e5 / 300f64.sqrt();
         assert!((flow - textbook).abs() / textbook < 0.01, "{flow} vs {textbook}");
         assert_eq!(orifice_flow(1e-4, 2e5, 300.0, 2e5, 1.4), 0.0);
-        assert!(signed_flow(1e-4, 1e5, 300.0, 1.4, 2e5, 300.0, 1.4) < 0.0);
+        let low = FlowSide::plenum(1e5, 300.0, 1.4);
+        let high = FlowSide { ln_critical_base: f64::NAN, ..FlowSide::plenum(2e5, 300.0, 1.4) };
+        assert!(signed_flow(1e-4, &low, &high) < 0.0);
+        assert_eq!(signed_flow(1e-4, &low, &high), -signed_flow(1e-4, &high, &low));
     }
 
     #[test]
@@ -158,6 +192,19 @@ mod tests {
                 * (2.0 * gamma / (gamma - 1.0) * (ratio.powf(2.0 / gamma) - ratio.powf((gamma + 1.0) / gamma))).sqrt();
             let flow = orifice_flow(1e-4, 2e5, 400.0, ratio * 2e5, gamma);
             assert!((flow - textbook).abs() / textbook < 1e-12, "{ratio}: {flow} vs {textbook}");
+        }
+    }
+
+    #[test]
+    fn flow_from_logarithms_matches_the_direct_formula() {
+        // choked, subcritical, the linear blend and equal pressures; both sides may be upstream
+        for ratio in [0.1f64, 0.5, 0.8, 0.99, 0.997, 1.0] {
+            let gamma = 1.33;
+            let cylinder = FlowSide { pressure: 3e5, ln_pressure: 3e5f64.ln(), temperature: 900.0, gamma, ln_critical_base: f64::NAN };
+            let manifold = FlowSide::plenum(ratio * 3e5, 700.0, 1.36);
+            let direct = orifice_flow(1e-3, 3e5, 900.0, ratio * 3e5, gamma);
+            let flow = signed_flow(1e-3, &cylinder, &manifold);
+            assert!((flow - direct).abs() <= 1e-12 * direct.abs().max(1e-12), "{ratio}: {flow} vs {direct}");
         }
     }
 

@@ -55,17 +55,32 @@ pub fn kinematics_of(sin: f64, cos: f64, rod_ratio: f64) -> Kinematics {
     }
 }
 
-/// Wraps an angle into [0, 4 pi); a subtraction instead of fmod for angles within a few
-/// cycles (the plant's are), fmod beyond.
+/// Wraps an angle into [0, 4 pi). The plant's angles lie within a cycle of that range, so the
+/// common case is two comparisons and at most one add; anything else takes the remainder.
 #[inline]
 pub fn wrap_cycle(theta: f64) -> f64 {
-    let cycle = 4.0 * std::f64::consts::PI;
-    let t = if theta.abs() < 2.0 * cycle { theta } else { theta % cycle };
-    let t = if t < 0.0 { t + cycle } else { t };
-    let t = if t < 0.0 { t + cycle } else { t };
-    let t = if t >= cycle { t - cycle } else { t };
-    if t >= cycle {
-        t - cycle
+    const CYCLE: f64 = 4.0 * std::f64::consts::PI;
+    let t = if theta < 0.0 {
+        theta + CYCLE
+    } else if theta >= CYCLE {
+        theta - CYCLE
+    } else {
+        return theta;
+    };
+    if (0.0..CYCLE).contains(&t) {
+        t
+    } else {
+        wrap_far(theta)
+    }
+}
+
+/// `wrap_cycle` for angles more than a cycle outside the range (and the rounding at its ends).
+#[cold]
+fn wrap_far(theta: f64) -> f64 {
+    const CYCLE: f64 = 4.0 * std::f64::consts::PI;
+    let t = theta.rem_euclid(CYCLE);
+    if t >= CYCLE {
+        t - CYCLE
     } else {
         t
     }
@@ -103,6 +118,13 @@ mod tests {
             let expected = theta.rem_euclid(cycle);
             assert!((wrap_cycle(theta) - expected).abs() < 1e-12, "{theta}");
             assert!((0.0..cycle).contains(&wrap_cycle(theta)));
+        }
+        // the ends of the range, whole cycles either side and angles beyond the conversion
+        for theta in [-1e-300, -1e-17, 0.0, cycle, -cycle, 3.0 * cycle, -7.0 * cycle, cycle - 1e-15, 1e17 + 0.5, -2e16] {
+            let wrapped = wrap_cycle(theta);
+            assert!((0.0..cycle).contains(&wrapped), "{theta} -> {wrapped}");
+            let distance = (wrapped - theta.rem_euclid(cycle)).abs();
+            assert!(distance < 1e-9 || (cycle - distance).abs() < 1e-9, "{theta} -> {wrapped}");
         }
     }
 }

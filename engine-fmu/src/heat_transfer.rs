@@ -48,37 +48,52 @@ pub struct ClosingState {
     pub pressure: f64,
     pub temperature: f64,
     pub volume: f64,
+    /// ln of `volume`, for the motored pressure's power of the volume ratio
+    pub ln_volume: f64,
 }
 
-/// Heat flow from gas to walls, W (equation 1 summed over head, piston, liner).
+impl ClosingState {
+    pub fn new(pressure: f64, temperature: f64, volume: f64) -> Self {
+        ClosingState { pressure, temperature, volume, ln_volume: volume.ln() }
+    }
+}
+
+/// ln(p[kPa]·w) of Woschni's correlation for a cylinder with open valves, from its ln p: the
+/// gas velocity w = C1 c_m is the same for every open cylinder, so its log is taken once per
+/// step (`gas_exchange_velocity_ln`) and the cylinder's ln p serves its valve flows too.
 #[inline]
-pub fn wall_heat_flow(
-    pressure: f64,
-    temperature: f64,
-    geometry: &Kinematics,
-    mean_piston_speed: f64,
-    valves_closed: bool,
-    combustion_started: bool,
-    closing: &ClosingState,
-    walls: &[f64; 3],
-) -> f64 {
-    let mut w = if valves_closed { C1_CLOSED } else { C1_GAS_EXCHANGE } * mean_piston_speed;
-    if valves_closed && combustion_started {
+pub fn gas_exchange_velocity_ln(mean_piston_speed: f64) -> f64 {
+    (1e-3 * (C1_GAS_EXCHANGE * mean_piston_speed).max(0.1)).ln()
+}
+
+/// ln(p[kPa]·w) with the valves shut: compression velocity, plus from the start of combustion
+/// Woschni's combustion term on the pressure above the motored one (`ln_volume`, the log of
+/// the cylinder volume, is only read then; the combustion model shares it).
+#[inline]
+pub fn closed_pressure_velocity_ln(pressure: f64, ln_volume: f64, mean_piston_speed: f64, combustion_started: bool, closing: &ClosingState) -> f64 {
+    let mut w = C1_CLOSED * mean_piston_speed;
+    if combustion_started {
         // motored pressure: polytropic compression/expansion from inlet closing
-        let motored = closing.pressure * (1.35 * (closing.volume / geometry.volume).ln()).exp();
+        let motored = closing.pressure * (1.35 * (closing.ln_volume - ln_volume)).exp();
         let combustion = C2_COMBUSTION * DISPLACEMENT * closing.temperature / (closing.pressure * closing.volume)
             * (pressure - motored).max(0.0);
         w += combustion;
     }
-    let w = w.max(0.1);
-    // (p w)^0.8 T^-0.53 from two logarithms and one exp (powf is the costliest call here)
-    let alpha = WOSCHNI_MULTIPLIER * 3.26 * BORE_FACTOR * (0.8 * (pressure * 1e-3 * w).ln() - 0.53 * temperature.ln()).exp();
-    let areas = [geometry.area_head, geometry.area_piston, geometry.area_liner];
-    let mut q = 0.0;
-    for i in 0..3 {
-        q += areas[i] * alpha * (temperature - walls[i]);
-    }
-    q
+    (pressure * 1e-3 * w.max(0.1)).ln()
+}
+
+/// Heat flow from gas to walls, W: equation 1 summed over head, piston and liner, with the
+/// walls at the temperatures of `heat_load` (`wall_temperatures`) and the Woschni coefficient
+/// (p w)^0.8 T^-0.53 from the logarithms (one exp; powf is the costliest call here).
+#[inline]
+pub fn wall_heat_flow(ln_pressure_velocity: f64, temperature: f64, ln_temperature: f64, geometry: &Kinematics, heat_load: f64) -> f64 {
+    let alpha = WOSCHNI_MULTIPLIER * 3.26 * BORE_FACTOR * (0.8 * ln_pressure_velocity - 0.53 * ln_temperature).exp();
+    // Σ A_i (T − T_wall,i) with T_wall,i = T_coolant + (T_rated,i − T_coolant) · load
+    let load = heat_load.clamp(0.0, 1.5);
+    let [head, piston, liner] = RATED_WALL_TEMPERATURES.map(|rated| rated - JACKET_COOLANT_TEMPERATURE);
+    let area = geometry.area_head + geometry.area_piston + geometry.area_liner;
+    let wall_rise = geometry.area_head * head + geometry.area_piston * piston + geometry.area_liner * liner;
+    alpha * (area * (temperature - JACKET_COOLANT_TEMPERATURE) - load * wall_rise)
 }
 
 #[cfg(test)]
@@ -90,12 +105,31 @@ mod tests {
     fn woschni_coefficient_has_the_right_magnitude() {
         // near TDC of a loaded engine: ~100 bar, 1200 K, c_m 10.75 m/s gives 1–3 kW/(m² K)
         let g = kinematics(0.0, 0.25);
-        let closing = ClosingState { pressure: 4e5, temperature: 330.0, volume: 5e-3 };
-        let q = wall_heat_flow(100e5, 1200.0, &g, 10.75, true, true, &closing, &RATED_WALL_TEMPERATURES);
+        let closing = ClosingState::new(4e5, 330.0, 5e-3);
+        let (p, t) = (100e5f64, 1200.0f64);
+        let q = wall_heat_flow(closed_pressure_velocity_ln(p, g.volume.ln(), 10.75, true, &closing), t, t.ln(), &g, 1.0);
         let area: f64 = g.area_head + g.area_piston + g.area_liner;
         let mean_wall = 560.0;
-        let alpha = q / (area * (1200.0 - mean_wall));
+        let alpha = q / (area * (t - mean_wall));
         assert!((800.0..4000.0).contains(&alpha), "alpha {alpha}");
+    }
+
+    #[test]
+    fn coefficient_is_woschni_and_walls_sum_by_area() {
+        // α = 3.26 p[kPa]^0.8 T^-0.53 D^-0.2 w^0.8 with w = C1 c_m during gas exchange, and the
+        // heat flow Σ A_i α (T − T_wall,i) over the three walls at half load
+        let g = kinematics(2.5, 0.27);
+        let (p, t, cm) = (2.2e5f64, 760.0f64, 10.75);
+        let alpha = 3.26 * (p * 1e-3).powf(0.8) * t.powf(-0.53) * BORE.powf(-0.2) * (C1_GAS_EXCHANGE * cm).powf(0.8);
+        let walls = wall_temperatures(0.5);
+        let areas = [g.area_head, g.area_piston, g.area_liner];
+        let expected: f64 = (0..3).map(|i| areas[i] * alpha * (t - walls[i])).sum();
+        let q = wall_heat_flow(p.ln() + gas_exchange_velocity_ln(cm), t, t.ln(), &g, 0.5);
+        assert!((q - expected).abs() < 1e-9 * expected.abs(), "{q} vs {expected}");
+        // closed, before combustion: the same with C1 of compression
+        let closing = ClosingState::new(3e5, 340.0, 5e-3);
+        let closed = wall_heat_flow(closed_pressure_velocity_ln(p, f64::NAN, cm, false, &closing), t, t.ln(), &g, 0.5);
+        assert!((closed / q - (C1_CLOSED / C1_GAS_EXCHANGE).powf(0.8)).abs() < 1e-12);
     }
 
     #[test]

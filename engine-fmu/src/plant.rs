@@ -3,7 +3,7 @@
 //! crankshaft, advanced together by explicit Euler steps of at most `MAX_STEP_ANGLE`.
 
 use serde::{Deserialize, Serialize};
-use signals::cylinders::{firing_position, CYLINDERS};
+use signals::cylinders::{CYLINDERS, FIRING_POSITION};
 
 use crate::combustion::{self, CombustionState, LOWER_HEATING_VALUE, STOICHIOMETRIC_AIR_FUEL};
 use crate::crankshaft;
@@ -11,7 +11,7 @@ use crate::cyclic_variation::MarsagliaPolar;
 use crate::fuel_system::{self, Rail};
 use crate::gas::{self, GAS_CONSTANT};
 use crate::exhaust_port;
-use crate::gas_exchange::{self, Plenum};
+use crate::gas_exchange::{self, FlowSide, Plenum};
 use crate::geometry::{self, DISPLACEMENT};
 use crate::heat_transfer::{self, ClosingState};
 use crate::intercooler;
@@ -143,6 +143,25 @@ pub struct Plant {
     pub random: MarsagliaPolar,
 }
 
+/// What every cylinder's step shares: shaft speed, mean piston speed (floored at 1 m/s for the
+/// wall heat transfer) and the log of Woschni's gas-exchange velocity term.
+struct StepConstants {
+    omega: f64,
+    mean_piston_speed: f64,
+    gas_exchange_velocity_ln: f64,
+}
+
+/// A cylinder's charge at one instant: pressure, temperature, burned fraction and the
+/// logarithms the correlations share (ln p only where a valve is open, NaN otherwise).
+#[derive(Clone, Copy)]
+struct CylinderGas {
+    pressure: f64,
+    temperature: f64,
+    burned_fraction: f64,
+    ln_temperature: f64,
+    ln_pressure: f64,
+}
+
 /// The in-cylinder changes of one step (before valve flows).
 struct InCylinder {
     mass: f64,
@@ -163,8 +182,19 @@ fn in_combustion_window(theta: f64) -> bool {
 }
 
 /// Global crank angle of each cylinder's firing TDC: its place in the firing order × 36°.
+const FIRING_PHASE: [f64; CYLINDERS] = {
+    let mut phase = [0.0; CYLINDERS];
+    let mut k = 0;
+    while k < CYLINDERS {
+        phase[k] = FIRING_POSITION[k] as f64 * CYCLE / CYLINDERS as f64;
+        k += 1;
+    }
+    phase
+};
+
+#[inline]
 fn firing_phase(cylinder: usize) -> f64 {
-    firing_position(cylinder) as f64 * CYCLE / CYLINDERS as f64
+    FIRING_PHASE[cylinder]
 }
 
 fn bank(cylinder: usize) -> usize {
@@ -186,7 +216,7 @@ impl Plant {
             burned: [0.0; CYLINDERS],
             pressure: [p_receiver; CYLINDERS],
             combustion: [CombustionState::default(); CYLINDERS],
-            closing: [ClosingState { pressure: p_receiver, temperature: t_receiver, volume: DISPLACEMENT }; CYLINDERS],
+            closing: [ClosingState::new(p_receiver, t_receiver, DISPLACEMENT); CYLINDERS],
             injection_remaining: [[0.0; CYLINDERS]; 3],
             fuel_factor: [1.0; CYLINDERS],
             charge_factor: [1.0; CYLINDERS],
@@ -260,12 +290,19 @@ impl Plant {
         let x_receiver = self.receiver.burned_fraction();
         let g_receiver = gas::gamma(t_receiver, x_receiver);
         let h_receiver = gas::enthalpy(t_receiver, x_receiver);
+        let receiver_side = FlowSide::plenum(p_receiver, t_receiver, g_receiver);
         let manifold_state: [(f64, f64, f64, f64, f64); 2] = std::array::from_fn(|b| {
             let m = &self.manifolds[b];
             let t = m.temperature();
             let x = m.burned_fraction();
             (m.pressure(), t, x, gas::gamma(t, x), gas::enthalpy(t, x))
         });
+        let manifold_sides = manifold_state.map(|(p, t, _, gamma, _)| FlowSide::plenum(p, t, gamma));
+        let step = StepConstants {
+            omega,
+            mean_piston_speed,
+            gas_exchange_velocity_ln: heat_transfer::gas_exchange_velocity_ln(mean_piston_speed.max(1.0)),
+        };
         let mut intake_flow_total = 0.0;
         let mut intake_enthalpy_total = 0.0;
         let mut intake_burned_total = 0.0;
@@ -292,7 +329,8 @@ impl Plant {
             let [phase_sin, phase_cos] = self.phase_sin_cos[k];
             let (sin, cos) = (shaft_sin * phase_cos - shaft_cos * phase_sin, shaft_cos * phase_cos + shaft_sin * phase_sin);
             let g = geometry::kinematics_of(sin, cos, self.build.rod_ratio);
-            let (p, t, x) = self.gas_state(k, g.volume);
+            let mut gas_now = self.gas_state(k, g.volume);
+            let (p, t, x) = (gas_now.pressure, gas_now.temperature, gas_now.burned_fraction);
             self.pressure[k] = p;
 
             // cycle boundary at inlet closing: results of the finished cycle, new variation draws
@@ -305,19 +343,22 @@ impl Plant {
             if closed && in_combustion_window(theta) {
                 // valves shut: this cylinder alone takes two half steps (finer combustion)
                 let half = 0.5 * dt;
-                let first = self.in_cylinder(k, half, self.crank_angle, &g, p, t, x, omega, mean_piston_speed, true, c);
+                let first = self.in_cylinder(k, half, self.crank_angle, &g, &gas_now, &step, true, c);
                 self.apply(k, first.mass, first.energy, first.burned);
                 let g_mid = geometry::kinematics_of(sin * half_cos + cos * half_sin, cos * half_cos - sin * half_sin, self.build.rod_ratio);
-                let (p_mid, t_mid, x_mid) = self.gas_state(k, g_mid.volume);
-                let second =
-                    self.in_cylinder(k, half, self.crank_angle + omega * half, &g_mid, p_mid, t_mid, x_mid, omega, mean_piston_speed, true, c);
+                let gas_mid = self.gas_state(k, g_mid.volume);
+                let second = self.in_cylinder(k, half, self.crank_angle + omega * half, &g_mid, &gas_mid, &step, true, c);
                 self.apply(k, second.mass, second.energy, second.burned);
                 injected_total += first.injected + second.injected;
                 indicated_torque += 0.5 * (first.torque + second.torque);
                 continue;
             }
 
-            let change = self.in_cylinder(k, dt, self.crank_angle, &g, p, t, x, omega, mean_piston_speed, closed, c);
+            if !closed {
+                // the valve flows and Woschni's gas-exchange term share the cylinder's ln p
+                gas_now.ln_pressure = p.ln();
+            }
+            let change = self.in_cylinder(k, dt, self.crank_angle, &g, &gas_now, &step, closed, c);
             injected_total += change.injected;
             indicated_torque += change.torque;
             let (mut dm, mut de, mut db) = (change.mass, change.energy, change.burned);
@@ -326,8 +367,10 @@ impl Plant {
                 let gamma = gas::gamma(t, x);
                 let h = gas::enthalpy(t, x);
                 let intake_area = gas_exchange::intake_area(theta) * self.charge_factor[k];
+                let cylinder_side =
+                    FlowSide { pressure: p, ln_pressure: gas_now.ln_pressure, temperature: t, gamma, ln_critical_base: f64::NAN };
                 if intake_area > 0.0 {
-                    let flow = gas_exchange::signed_flow(intake_area, p_receiver, t_receiver, g_receiver, p, t, gamma) * dt;
+                    let flow = gas_exchange::signed_flow(intake_area, &receiver_side, &cylinder_side) * dt;
                     let (h_flow, x_flow) = if flow > 0.0 { (h_receiver, x_receiver) } else { (h, x) };
                     dm += flow;
                     de += flow * h_flow;
@@ -346,8 +389,8 @@ impl Plant {
                 let exhaust_area = gas_exchange::exhaust_area(theta);
                 if exhaust_area > 0.0 {
                     let b = bank(k);
-                    let (pm, tm, xm, gm, hm) = manifold_state[b];
-                    let flow = gas_exchange::signed_flow(exhaust_area, p, t, gamma, pm, tm, gm) * dt;
+                    let (_, _, xm, _, hm) = manifold_state[b];
+                    let flow = gas_exchange::signed_flow(exhaust_area, &cylinder_side, &manifold_sides[b]) * dt;
                     let (h_flow, x_flow) = if flow > 0.0 { (h, x) } else { (hm, xm) };
                     dm -= flow;
                     de -= flow * h_flow;
@@ -356,7 +399,7 @@ impl Plant {
                     exhaust_burned[b] += flow * x_flow;
                     if flow > 0.0 {
                         // the gas reaches the manifold (and the thermocouple) after the cooled ports
-                        let port_outlet = exhaust_port::outlet_temperature(t, flow / dt);
+                        let port_outlet = exhaust_port::outlet_temperature(t, gas_now.ln_temperature, flow / dt);
                         let port_heat = exhaust_port::heat_loss(flow, t, port_outlet, x);
                         exhaust_enthalpy[b] += flow * h_flow - port_heat;
                         sums.enthalpy_out += flow * h_flow;
@@ -447,13 +490,13 @@ impl Plant {
         }
     }
 
-    /// Pressure, temperature and burned fraction of cylinder k's charge at volume `volume`.
+    /// Cylinder k's charge at volume `volume` (ln p left to the open-valve steps that use it).
     #[inline]
-    fn gas_state(&self, k: usize, volume: f64) -> (f64, f64, f64) {
+    fn gas_state(&self, k: usize, volume: f64) -> CylinderGas {
         let m = self.mass[k];
         let x = (self.burned[k] / m).clamp(0.0, 1.0);
         let t = gas::temperature(self.energy[k] / m, x);
-        (m * GAS_CONSTANT * t / volume, t, x)
+        CylinderGas { pressure: m * GAS_CONSTANT * t / volume, temperature: t, burned_fraction: x, ln_temperature: t.ln(), ln_pressure: f64::NAN }
     }
 
     /// Adds a change of mass, internal energy and burned mass to cylinder k.
@@ -468,32 +511,34 @@ impl Plant {
     /// injection (timed by the ECU's TDC reference: nominal phase, without the offset),
     /// combustion, wall heat (equation 4's terms but the valve flows), piston work and torque.
     #[allow(clippy::too_many_arguments)]
-    #[inline]
+    #[inline(always)]
     fn in_cylinder(
         &mut self,
         k: usize,
         dt: f64,
         crank_angle: f64,
         g: &geometry::Kinematics,
-        p: f64,
-        t: f64,
-        x: f64,
-        omega: f64,
-        mean_piston_speed: f64,
+        gas: &CylinderGas,
+        step: &StepConstants,
         closed: bool,
         c: &Commands,
     ) -> InCylinder {
-        let timing = timing_angle(crank_angle, k);
-        for i in 0..3 {
-            let start = -c.soi[i][k];
-            if self.injection_armed[i][k] && timing >= start && timing < start + PI {
-                self.injection_armed[i][k] = false;
-                self.injection_remaining[i][k] = (c.duration[i][k] - fuel_system::DEAD_TIME).max(0.0);
+        let (p, t, x) = (gas.pressure, gas.temperature, gas.burned_fraction);
+        let (omega, mean_piston_speed) = (step.omega, step.mean_piston_speed);
+        // armed from inlet closing to the start of injection: most steps skip the timing
+        if self.injection_armed[0][k] | self.injection_armed[1][k] | self.injection_armed[2][k] {
+            let timing = timing_angle(crank_angle, k);
+            for i in 0..3 {
+                let start = -c.soi[i][k];
+                if self.injection_armed[i][k] && timing >= start && timing < start + PI {
+                    self.injection_armed[i][k] = false;
+                    self.injection_remaining[i][k] = (c.duration[i][k] - fuel_system::DEAD_TIME).max(0.0);
+                }
             }
         }
         let mut injected = 0.0;
         let mut spray_velocity = 0.0;
-        if self.injection_remaining.iter().any(|r| r[k] > 0.0) {
+        if (self.injection_remaining[0][k] > 0.0) | (self.injection_remaining[1][k] > 0.0) | (self.injection_remaining[2][k] > 0.0) {
             let delivery = (1.0 + c.injector_deviation[k]).max(0.0) * self.fuel_factor[k];
             let flow = fuel_system::injector_flow(self.rail.pressure, p);
             spray_velocity = fuel_system::spray_velocity(flow);
@@ -504,6 +549,9 @@ impl Plant {
                 injected += flow * delivery * open;
             }
         }
+        // ln V for the diffusion rate and the motored pressure, the two users after ignition
+        let combustion_state = &self.combustion[k];
+        let ln_volume = if combustion_state.ignited && (closed || combustion_state.diffusion_fuel > 0.0 || injected > 0.0) { g.volume.ln() } else { f64::NAN };
         let fuel_burned = combustion::burn(
             &mut self.combustion[k],
             &combustion::CALIBRATION,
@@ -512,21 +560,20 @@ impl Plant {
             spray_velocity,
             p,
             t,
-            g.volume,
+            ln_volume,
             self.mass[k],
             (1.0 - x).max(0.0),
             mean_piston_speed,
         );
-        let wall_heat = heat_transfer::wall_heat_flow(
-            p,
-            t,
-            g,
-            mean_piston_speed.max(1.0),
-            closed,
-            self.combustion[k].ignited,
-            &self.closing[k],
-            &heat_transfer::wall_temperatures(self.wall_heat_load[k]),
-        ) * dt;
+        let ln_pressure_velocity = if closed {
+            let ignited = self.combustion[k].ignited;
+            // ignition in this very step: ln V was not needed before
+            let ln_volume = if ignited && ln_volume.is_nan() { g.volume.ln() } else { ln_volume };
+            heat_transfer::closed_pressure_velocity_ln(p, ln_volume, mean_piston_speed.max(1.0), ignited, &self.closing[k])
+        } else {
+            gas.ln_pressure + step.gas_exchange_velocity_ln
+        };
+        let wall_heat = heat_transfer::wall_heat_flow(ln_pressure_velocity, t, gas.ln_temperature, g, self.wall_heat_load[k]) * dt;
         let work = p * g.dvolume * omega * dt;
         let sums = &mut self.sums[k];
         sums.fuel_injected += injected;
@@ -586,7 +633,7 @@ impl Plant {
         self.cycle_start_time[k] = self.time;
         self.last_sums[k] = s;
         self.sums[k] = CycleSums { energy_at_start: self.energy[k], mass_at_start: self.mass[k], ..CycleSums::default() };
-        self.closing[k] = ClosingState { pressure: p, temperature: t, volume };
+        self.closing[k] = ClosingState::new(p, t, volume);
         // fuel not burned by inlet closing is dropped with the old combustion state (it left
         // unburned); the energy balance counts burned fuel only
         self.combustion[k] = CombustionState::default();

@@ -2,4 +2,5 @@
 //! and wired by variable name (`coupling`), used by the benchmark and the scenario runner.
 
 pub mod coupling;
+pub mod operating_point;
 pub mod scenario;

@@ -8,39 +8,12 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use cuc_master::coupling::{Pair, Slave};
-
-const RPM: f64 = std::f64::consts::PI / 30.0;
-const RATED_TORQUE: f64 = 22_920.0;
-
-struct Setup {
-    load: f64,
-    speed: f64,
-    strategy: i32,
-}
-
-/// A pair settled at the operating point (load ramped in over 4 s, 8 s at 1 ms), then at `step`.
-fn settled(dist: &Path, setup: &Setup, step: f64) -> Result<Pair, String> {
-    let engine = Slave::load(&dist.join("CHD622V20_Engine.fmu"), "engine")?;
-    let controller = Slave::load(&dist.join("CUC_Controller.fmu"), "controller")?;
-    let mut pair = Pair::new(engine, controller, 1e-3);
-    pair.initialize(
-        &[("initial_speed".into(), setup.speed)],
-        &[("start_request".into(), 1.0), ("strategy".into(), setup.strategy as f64), ("speed_setpoint".into(), setup.speed)],
-    )?;
-    while pair.time() < 8.0 - 1e-9 {
-        let t = pair.time();
-        pair.engine.set("load_torque", setup.load * (t / 4.0).min(1.0))?;
-        pair.step()?;
-    }
-    pair.engine.set("load_torque", setup.load)?;
-    pair.set_step(step);
-    Ok(pair)
-}
+use cuc_master::coupling::Slave;
+use cuc_master::operating_point::{settled, OperatingPoint, IDLE, RATED};
 
 /// Wall time per simulated second of `seconds` run after settling; the engine alone (commands
 /// held) or the pair.
-fn real_time_factor(dist: &Path, setup: &Setup, step: f64, seconds: f64, engine_only: bool) -> Result<f64, String> {
+fn real_time_factor(dist: &Path, setup: &OperatingPoint, step: f64, seconds: f64, engine_only: bool) -> Result<f64, String> {
     let mut pair = settled(dist, setup, step)?;
     let steps = (seconds / step).round() as u64;
     let start = Instant::now();
@@ -105,14 +78,13 @@ fn run() -> Result<(), String> {
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../dist"));
     let repeats: usize = args.get(1).map(|r| r.parse().map_err(|_| "REPEATS must be a number".to_string())).transpose()?.unwrap_or(3);
-    let rated = Setup { load: RATED_TORQUE, speed: 1500.0 * RPM, strategy: 1 };
-    let idle = Setup { load: 0.0, speed: 600.0 * RPM, strategy: 1 };
-    let engine_rtf = repeated(repeats, || real_time_factor(&dist, &rated, 1e-4, 10.0, true))?;
-    let pair_rtf = repeated(repeats, || real_time_factor(&dist, &rated, 1e-4, 10.0, false))?;
-    let idle_rtf = repeated(repeats, || real_time_factor(&dist, &idle, 1e-4, 10.0, true))?;
+    let (rated, idle) = (&RATED, &IDLE);
+    let engine_rtf = repeated(repeats, || real_time_factor(&dist, rated, 1e-4, 10.0, true))?;
+    let pair_rtf = repeated(repeats, || real_time_factor(&dist, rated, 1e-4, 10.0, false))?;
+    let idle_rtf = repeated(repeats, || real_time_factor(&dist, idle, 1e-4, 10.0, true))?;
     let scaling = repeated(repeats, || {
-        let long = real_time_factor(&dist, &rated, 1e-4, 20.0, true)? * 20.0;
-        let short = real_time_factor(&dist, &rated, 1e-4, 5.0, true)? * 5.0;
+        let long = real_time_factor(&dist, rated, 1e-4, 20.0, true)? * 20.0;
+        let short = real_time_factor(&dist, rated, 1e-4, 5.0, true)? * 5.0;
         Ok(long / short)
     })?;
     let memory = memory_per_engine(&dist)?;
