@@ -48,7 +48,8 @@ pub fn valves_closed(theta: f64) -> bool {
 }
 
 /// One side of an orifice: pressure, its logarithm, temperature, γ and, where the side is a
-/// plenum, ln(2/(γ+1)) taken once per step (NaN: work it out when this side is upstream).
+/// plenum, ln(2/(γ+1)) taken once per step (NaN: worked out if this side is upstream and
+/// the flow may be choked).
 /// The logarithms of the pressures give the ratio's without a further `ln` per valve.
 #[derive(Debug, Clone, Copy)]
 pub struct FlowSide {
@@ -78,23 +79,35 @@ fn critical_base_ln(gamma: f64) -> f64 {
 #[inline]
 pub fn orifice_flow(area: f64, p_up: f64, t_up: f64, p_down: f64, gamma: f64) -> f64 {
     let ratio = (p_down / p_up).clamp(0.0, 1.0);
-    orifice_flow_of_ratio(area, p_up, t_up, ratio, ratio.ln(), gamma, critical_base_ln(gamma))
+    orifice_flow_of_ratio(area, p_up, t_up, ratio, ratio.ln(), gamma, f64::NAN)
 }
 
-/// The same from the pressure ratio, its logarithm and ln(2/(γ+1)): the powers of the ratio
-/// are built from logarithms (powf is the costliest call in the plant: performance-notes.md).
+/// Every γ above `SUBCRITICAL_GAMMA` has its critical pressure ratio below
+/// `SUBCRITICAL_RATIO` ((2/2.1)^11 = 0.585 at γ = 1.1, falling with γ): a ratio above it is
+/// subcritical without working the critical ratio out.
+const SUBCRITICAL_GAMMA: f64 = 1.1;
+const SUBCRITICAL_RATIO: f64 = 0.59;
+
+/// The same from the pressure ratio, its logarithm and ln(2/(γ+1)) where known (NaN: taken
+/// here if needed); the powers of the ratio are built from logarithms (powf is the costliest
+/// call in the plant: performance-notes.md).
 #[inline]
 fn orifice_flow_of_ratio(area: f64, p_up: f64, t_up: f64, ratio: f64, ln_ratio: f64, gamma: f64, ln_critical_base: f64) -> f64 {
-    // critical ratio (2/(γ+1))^(γ/(γ−1)), compared in logarithms
-    let ln_critical = gamma / (gamma - 1.0) * ln_critical_base;
-    let g = if ratio <= 0.0 || ln_ratio <= ln_critical {
-        (gamma * ((gamma + 1.0) / (gamma - 1.0) * ln_critical_base).exp()).sqrt()
-    } else if ratio > 0.995 {
+    let g = if ratio > 0.995 {
         // Ψ(r) → 0 like sqrt(1 − r); blend linearly to zero over the last half percent
         let at = 0.995f64;
         psi(at, at.ln(), gamma) * (1.0 - ratio) / (1.0 - at)
-    } else {
+    } else if ratio > SUBCRITICAL_RATIO && gamma > SUBCRITICAL_GAMMA {
         psi(ratio, ln_ratio, gamma)
+    } else {
+        let ln_critical_base = if ln_critical_base.is_nan() { critical_base_ln(gamma) } else { ln_critical_base };
+        // critical ratio (2/(γ+1))^(γ/(γ−1)), compared in logarithms
+        let ln_critical = gamma / (gamma - 1.0) * ln_critical_base;
+        if ratio <= 0.0 || ln_ratio <= ln_critical {
+            (gamma * ((gamma + 1.0) / (gamma - 1.0) * ln_critical_base).exp()).sqrt()
+        } else {
+            psi(ratio, ln_ratio, gamma)
+        }
     };
     area * p_up / (gas::GAS_CONSTANT * t_up).sqrt() * g
 }
@@ -116,8 +129,7 @@ pub fn signed_flow(area: f64, a: &FlowSide, b: &FlowSide) -> f64 {
     let ratio = (down.pressure / up.pressure).clamp(0.0, 1.0);
     // ln of the clamped ratio: the difference of the logs, at most 0 (−∞ for a vacuum)
     let ln_ratio = (down.ln_pressure - up.ln_pressure).min(0.0);
-    let ln_critical_base = if up.ln_critical_base.is_nan() { critical_base_ln(up.gamma) } else { up.ln_critical_base };
-    sign * orifice_flow_of_ratio(area, up.pressure, up.temperature, ratio, ln_ratio, up.gamma, ln_critical_base)
+    sign * orifice_flow_of_ratio(area, up.pressure, up.temperature, ratio, ln_ratio, up.gamma, up.ln_critical_base)
 }
 
 /// A gas volume filled and emptied by flows: mass, internal energy, burned-gas mass.
@@ -196,9 +208,23 @@ mod tests {
     }
 
     #[test]
+    fn ratios_above_the_shortcut_are_subcritical() {
+        let critical = |gamma: f64| (2.0 / (gamma + 1.0)).powf(gamma / (gamma - 1.0));
+        for gamma in [SUBCRITICAL_GAMMA, 1.2, 1.3, 1.4, 1.67] {
+            assert!(critical(gamma) < SUBCRITICAL_RATIO, "{gamma}");
+        }
+        // and the flow is continuous across the critical ratio
+        let gamma = 1.35;
+        let r = critical(gamma);
+        let below = orifice_flow(1e-4, 2e5, 400.0, (r - 1e-9) * 2e5, gamma);
+        let above = orifice_flow(1e-4, 2e5, 400.0, (r + 1e-9) * 2e5, gamma);
+        assert!((below - above).abs() < 1e-9 * below);
+    }
+
+    #[test]
     fn flow_from_logarithms_matches_the_direct_formula() {
         // choked, subcritical, the linear blend and equal pressures; both sides may be upstream
-        for ratio in [0.1f64, 0.5, 0.8, 0.99, 0.997, 1.0] {
+        for ratio in [0.1f64, 0.5, 0.55, 0.6, 0.8, 0.99, 0.997, 1.0] {
             let gamma = 1.33;
             let cylinder = FlowSide { pressure: 3e5, ln_pressure: 3e5f64.ln(), temperature: 900.0, gamma, ln_critical_base: f64::NAN };
             let manifold = FlowSide::plenum(ratio * 3e5, 700.0, 1.36);
