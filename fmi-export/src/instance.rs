@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
-use signals::{Causality, Values, VarType, Variability, Variable};
+use signals::{Access, Causality, Values, VarType, Variability, Variable};
 
 use crate::clock::Clock;
 use crate::ffi::Status;
@@ -58,6 +58,23 @@ pub struct Instance<M: Model> {
 unsafe impl<M: Model> Send for Instance<M> {}
 
 pub type CallResult = Result<Status, Status>;
+
+/// How many of the master's value references from `vrs[0]` on continue the block of `access`
+/// (`Access::block`): each one more than the last, at most to the block's end.
+#[inline]
+fn block_length(access: &Access, vrs: &[u32]) -> usize {
+    let most = (access.block as usize).min(vrs.len());
+    // the common case, the whole rest of the block, in one branch-free (vectorized) pass
+    let first = vrs[0];
+    if vrs[..most].iter().zip(0u32..).fold(true, |whole, (vr, j)| whole & (*vr == first.wrapping_add(j))) {
+        return most;
+    }
+    let mut len = 1;
+    while len < most && vrs[len] == first.wrapping_add(len as u32) {
+        len += 1;
+    }
+    len
+}
 
 impl<M: Model> Instance<M> {
     pub fn new(log: Logger, resources: Option<PathBuf>) -> Self {
@@ -184,15 +201,23 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    fn get<T: Copy>(&self, function: &str, t: VarType, vrs: &[u32], out: &mut [T], read: impl Fn(&Values, usize) -> T) -> CallResult {
+    /// Reads block by block (`Access::block`): a master asking for a cylinder array in
+    /// value-reference order gets it in one copy.
+    fn get<T: Copy>(&self, function: &str, t: VarType, vrs: &[u32], out: &mut [T], read: impl Fn(&Values, usize, &mut [T])) -> CallResult {
         self.check(Call::Get, function)?;
         let access = &M::interface().access;
-        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            match access.get(*vr as usize) {
-                Some(a) if a.var_type == t => *slot = read(&self.sim.values, a.slot as usize),
+        let mut i = 0;
+        while i < vrs.len() {
+            match access.get(vrs[i] as usize) {
+                Some(a) if a.var_type == t => {
+                    let len = block_length(a, &vrs[i..]);
+                    read(&self.sim.values, a.slot as usize, &mut out[i..i + len]);
+                    i += len;
+                }
                 _ => {
                     // the full lookup explains what is wrong
-                    self.lookup(function, *vr, t)?;
+                    self.lookup(function, vrs[i], t)?;
+                    i += 1;
                 }
             }
         }
@@ -200,16 +225,21 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_real(&self, vrs: &[u32], out: &mut [f64]) -> CallResult {
-        self.get("fmi2GetReal", VarType::Real, vrs, out, |values, slot| values.real[slot])
+        self.get("fmi2GetReal", VarType::Real, vrs, out, |values, slot, out| out.copy_from_slice(&values.real[slot..slot + out.len()]))
     }
 
     pub fn get_integer(&self, vrs: &[u32], out: &mut [i32]) -> CallResult {
-        self.get("fmi2GetInteger", VarType::Integer, vrs, out, |values, slot| values.integer[slot])
+        self.get("fmi2GetInteger", VarType::Integer, vrs, out, |values, slot, out| out.copy_from_slice(&values.integer[slot..slot + out.len()]))
     }
 
     /// Booleans travel as fmi2Boolean (C int: 0 false, anything else true).
     pub fn get_boolean(&self, vrs: &[u32], out: &mut [i32]) -> CallResult {
-        self.get("fmi2GetBoolean", VarType::Boolean, vrs, out, |values, slot| values.boolean[slot] as i32)
+        self.get("fmi2GetBoolean", VarType::Boolean, vrs, out, |values, slot, out| {
+            let n = out.len();
+            for (o, b) in out.iter_mut().zip(&values.boolean[slot..slot + n]) {
+                *o = *b as i32;
+            }
+        })
     }
 
     /// Whether `v` may be written now (FMI 2.0 section 4.2.4: inputs and tunable parameters
@@ -245,20 +275,28 @@ impl<M: Model> Instance<M> {
     }
 
     /// Validates every value before writing any, so a refused call changes nothing. The checks
-    /// run on the compact access table; a refusal is explained from the full variable.
-    fn set<T: Copy + Into<f64>>(&mut self, function: &str, t: VarType, vrs: &[u32], values: &[T], write: impl Fn(&mut Values, usize, T)) -> CallResult {
+    /// run block by block (`Access::block`) on the compact access table, the writes copy whole
+    /// blocks; a refusal is explained from the full variable.
+    fn set<T: Copy + Into<f64>>(&mut self, function: &str, t: VarType, vrs: &[u32], values: &[T], write: impl Fn(&mut Values, usize, &[T])) -> CallResult {
         self.check(Call::Set, function)?;
         let access = &M::interface().access;
         let before_init_end = matches!(self.sim.state, ModelState::Instantiated | ModelState::InitializationMode);
-        // the common case in one branch-free pass; the explaining checks only when it fails
+        // the common case without a branch per value; the explaining checks only when it fails
         let mut fine = true;
-        for (vr, value) in vrs.iter().zip(values) {
-            let x: f64 = (*value).into();
-            fine &= match access.get(*vr as usize) {
-                // min and max are finite: NaN and infinities fail the range test
-                Some(a) => (a.var_type == t) & (if before_init_end { a.settable } else { a.tunable }) & (x >= a.min) & (x <= a.max),
-                None => false,
+        let mut i = 0;
+        while i < vrs.len() {
+            let Some(a) = access.get(vrs[i] as usize) else {
+                fine = false;
+                break;
             };
+            let len = block_length(a, &vrs[i..]);
+            // min and max are finite: NaN and infinities fail the range test
+            let in_range = values[i..i + len].iter().fold(true, |ok, v| {
+                let x: f64 = (*v).into();
+                ok & (x >= a.min) & (x <= a.max)
+            });
+            fine &= (a.var_type == t) & (if before_init_end { a.settable } else { a.tunable }) & in_range;
+            i += len;
         }
         if !fine {
             for (vr, value) in vrs.iter().zip(values) {
@@ -267,22 +305,30 @@ impl<M: Model> Instance<M> {
                 self.check_range(function, v, (*value).into())?;
             }
         }
-        for (vr, value) in vrs.iter().zip(values) {
-            write(&mut self.sim.values, access[*vr as usize].slot as usize, *value);
+        let mut i = 0;
+        while i < vrs.len() {
+            let a = &access[vrs[i] as usize];
+            let len = block_length(a, &vrs[i..]);
+            write(&mut self.sim.values, a.slot as usize, &values[i..i + len]);
+            i += len;
         }
         Ok(Status::Ok)
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
-        self.set("fmi2SetReal", VarType::Real, vrs, values, |store, slot, x| store.real[slot] = x)
+        self.set("fmi2SetReal", VarType::Real, vrs, values, |store, slot, x| store.real[slot..slot + x.len()].copy_from_slice(x))
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
-        self.set("fmi2SetInteger", VarType::Integer, vrs, values, |store, slot, x| store.integer[slot] = x)
+        self.set("fmi2SetInteger", VarType::Integer, vrs, values, |store, slot, x| store.integer[slot..slot + x.len()].copy_from_slice(x))
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
-        self.set("fmi2SetBoolean", VarType::Boolean, vrs, values, |store, slot, x| store.boolean[slot] = x != 0)
+        self.set("fmi2SetBoolean", VarType::Boolean, vrs, values, |store, slot, x| {
+            for (b, v) in store.boolean[slot..slot + x.len()].iter_mut().zip(x) {
+                *b = *v != 0;
+            }
+        })
     }
 
     /// The FMUs have no String variables: any value reference is unknown.

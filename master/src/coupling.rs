@@ -131,11 +131,12 @@ pub struct Link {
 }
 
 impl Link {
-    /// Every output of `from` that is an input of `to` with the same name and type.
+    /// Every output of `from` that is an input of `to` with the same name and type, in the
+    /// order of `from`'s value references (cylinder arrays stay runs the FMUs copy at once).
     pub fn between(from: &Slave, to: &Slave) -> Link {
         let mut link = Link::default();
         let mut names: Vec<&String> = from.variables.keys().collect();
-        names.sort();
+        names.sort_by_key(|name| from.variables[*name].value_reference);
         for name in names {
             let a = from.variables[name];
             if a.role != Role::Output {

@@ -68,6 +68,25 @@ pub struct Access {
     /// infinities and NaN).
     pub min: f64,
     pub max: f64,
+    /// How many variables from this one on (itself included) form a block the runtime can
+    /// copy at once: value references and slots both counting up by one, with the same type,
+    /// causality flags and range (a cylinder array, typically).
+    pub block: u32,
+}
+
+/// Fills in `Access::block`, from the last variable back (`access` is in value-reference order).
+fn with_blocks(mut access: Vec<Access>) -> Vec<Access> {
+    for vr in (0..access.len().saturating_sub(1)).rev() {
+        let (this, next) = (access[vr], access[vr + 1]);
+        let continues = next.slot == this.slot + 1
+            && next.var_type == this.var_type
+            && (next.settable, next.fixed, next.tunable) == (this.settable, this.fixed, this.tunable)
+            && (next.min, next.max) == (this.min, this.max);
+        if continues {
+            access[vr].block = next.block + 1;
+        }
+    }
+    access
 }
 
 /// A model's complete interface.
@@ -168,8 +187,10 @@ impl InterfaceBuilder {
                 tunable: matches!(v.causality, Causality::Input | Causality::Parameter) && v.variability != Variability::Fixed,
                 min: v.signal.min.unwrap_or(f64::MIN),
                 max: v.signal.max.unwrap_or(f64::MAX),
+                block: 1,
             })
             .collect();
+        let access = with_blocks(access);
         let mut computed_reals: Vec<std::ops::Range<usize>> = Vec::new();
         let computed = |v: &&Variable| v.var_type() == VarType::Real && matches!(v.causality, Causality::Output | Causality::Local);
         for v in self.variables.iter().filter(computed) {

@@ -15,7 +15,7 @@ pub mod engine;
 pub mod controller;
 pub mod controller_parameters;
 
-pub use interface::{Interface, InterfaceBuilder, ModelInfo, Port, Variable};
+pub use interface::{Access, Interface, InterfaceBuilder, ModelInfo, Port, Variable};
 pub use signal::{Causality, Initial, Signal, Start, VarType, Variability};
 pub use units::{DisplayUnit, Unit};
 pub use values::Values;
