@@ -17,28 +17,88 @@ pub const INTAKE_CLOSES: f64 = 575.0 * DEG;
 const INTAKE_VALVE: (f64, f64, f64) = (0.056, 0.016, 0.62);
 const EXHAUST_VALVE: (f64, f64, f64) = (0.052, 0.016, 0.62);
 
-/// Effective flow area, m², of a valve pair opening at `opens` and closing at `closes`.
+/// Effective flow area, m², of a valve pair open at `theta` with its lift law's phase φ given
+/// by its sine: lift = max lift · sin²φ, φ = π (θ − opens) / (closes − opens).
 #[inline]
-fn valve_area(theta: f64, opens: f64, closes: f64, valve: (f64, f64, f64)) -> f64 {
+fn valve_area(theta: f64, sin_phase: f64, opens: f64, closes: f64, valve: (f64, f64, f64)) -> f64 {
     if theta <= opens || theta >= closes {
         return 0.0;
     }
     let (diameter, max_lift, cd) = valve;
-    let phase = std::f64::consts::PI * (theta - opens) / (closes - opens);
-    let lift = max_lift * phase.sin().powi(2);
+    let lift = max_lift * sin_phase * sin_phase;
     // curtain area, limited by the port throat (a quarter of the diameter's lift)
     let curtain = std::f64::consts::PI * diameter * lift.min(0.25 * diameter);
     2.0 * cd * curtain
 }
 
-#[inline]
-pub fn intake_area(theta: f64) -> f64 {
-    valve_area(theta, INTAKE_OPENS, INTAKE_CLOSES, INTAKE_VALVE)
+/// dφ/dθ of the intake and the exhaust lift law.
+const PHASE_RATE: [f64; 2] =
+    [std::f64::consts::PI / (INTAKE_CLOSES - INTAKE_OPENS), std::f64::consts::PI / (EXHAUST_CLOSES - EXHAUST_OPENS)];
+const OPENS: [f64; 2] = [INTAKE_OPENS, EXHAUST_OPENS];
+const CYCLE: f64 = 4.0 * std::f64::consts::PI;
+
+/// A cylinder's constants for its lift-law phases. φ is linear in the shaft angle: with the
+/// cylinder's phase ψ (its firing TDC, in [0, 4π)) its local angle is θ = shaft − ψ + 4π n,
+/// n = 1 where the shaft has not yet reached ψ, so φ = r·shaft − r (ψ − 4π n + opens) and
+/// sin φ follows from one `sin_cos` of r·shaft per valve and step (`ShaftLiftPhases`) and the
+/// sine and cosine of these offsets, by the angle-difference formula: no sin per open valve.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+pub struct LiftPhaseOffsets {
+    /// [intake, exhaust][n][sin, cos]
+    offsets: [[[f64; 2]; 2]; 2],
 }
 
+impl LiftPhaseOffsets {
+    pub fn new(cylinder_phase: f64) -> Self {
+        let offsets = std::array::from_fn(|valve| {
+            std::array::from_fn(|n| {
+                let (sin, cos) = (PHASE_RATE[valve] * (cylinder_phase - CYCLE * n as f64 + OPENS[valve])).sin_cos();
+                [sin, cos]
+            })
+        });
+        LiftPhaseOffsets { offsets }
+    }
+}
+
+/// sin and cos of r·shaft for the intake and the exhaust lift law, once per step.
+#[derive(Debug, Clone, Copy)]
+pub struct ShaftLiftPhases([[f64; 2]; 2]);
+
+impl ShaftLiftPhases {
+    pub fn new(shaft_angle: f64) -> Self {
+        ShaftLiftPhases(std::array::from_fn(|valve| {
+            let (sin, cos) = (PHASE_RATE[valve] * shaft_angle).sin_cos();
+            [sin, cos]
+        }))
+    }
+
+    /// sin φ of the intake and the exhaust valve of a cylinder whose local angle wrapped past
+    /// the cycle's end (`wrapped`: the shaft has not yet reached the cylinder's phase).
+    #[inline]
+    pub fn sines(&self, cylinder: &LiftPhaseOffsets, wrapped: bool) -> [f64; 2] {
+        std::array::from_fn(|valve| {
+            let [sin_a, cos_a] = self.0[valve];
+            let [sin_b, cos_b] = cylinder.offsets[valve][wrapped as usize];
+            sin_a * cos_b - cos_a * sin_b
+        })
+    }
+}
+
+/// Intake flow area, m², at local angle `theta` with the intake lift phase's sine.
 #[inline]
-pub fn exhaust_area(theta: f64) -> f64 {
-    valve_area(theta, EXHAUST_OPENS, EXHAUST_CLOSES, EXHAUST_VALVE)
+pub fn intake_area(theta: f64, sin_phase: f64) -> f64 {
+    valve_area(theta, sin_phase, INTAKE_OPENS, INTAKE_CLOSES, INTAKE_VALVE)
+}
+
+/// Exhaust flow area, m², at local angle `theta` with the exhaust lift phase's sine.
+#[inline]
+pub fn exhaust_area(theta: f64, sin_phase: f64) -> f64 {
+    valve_area(theta, sin_phase, EXHAUST_OPENS, EXHAUST_CLOSES, EXHAUST_VALVE)
+}
+
+/// The lift phases' sines at local angle `theta` directly (one sin each; for checks).
+pub fn lift_phase_sines(theta: f64) -> [f64; 2] {
+    std::array::from_fn(|valve| (PHASE_RATE[valve] * (theta - OPENS[valve])).sin())
 }
 
 /// Whether both valves are shut (no flow to compute).
@@ -208,6 +268,24 @@ mod tests {
     }
 
     #[test]
+    fn lift_phases_from_the_shaft_match_the_local_angle() {
+        // cylinders at phases across the cycle (one at its very start), the shaft all round
+        for cylinder_phase in [0.0, 1.3, 2.0 * std::f64::consts::PI, CYCLE - 1e-3] {
+            let offsets = LiftPhaseOffsets::new(cylinder_phase);
+            for i in 0..1440 {
+                let shaft = i as f64 * CYCLE / 1440.0 + 1e-4;
+                let wrapped = shaft < cylinder_phase;
+                let theta = crate::geometry::wrap_cycle(shaft - cylinder_phase);
+                let from_shaft = ShaftLiftPhases::new(shaft).sines(&offsets, wrapped);
+                let direct = lift_phase_sines(theta);
+                for valve in 0..2 {
+                    assert!((from_shaft[valve] - direct[valve]).abs() < 1e-13, "{cylinder_phase} {shaft}: {from_shaft:?} vs {direct:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
     fn ratios_above_the_shortcut_are_subcritical() {
         let critical = |gamma: f64| (2.0 / (gamma + 1.0)).powf(gamma / (gamma - 1.0));
         for gamma in [SUBCRITICAL_GAMMA, 1.2, 1.3, 1.4, 1.67] {
@@ -234,11 +312,21 @@ mod tests {
         }
     }
 
+    fn areas(theta: f64) -> [f64; 2] {
+        let [intake, exhaust] = lift_phase_sines(theta);
+        [intake_area(theta, intake), exhaust_area(theta, exhaust)]
+    }
+
     #[test]
     fn valves_open_in_their_windows() {
-        assert_eq!(intake_area(100.0 * DEG), 0.0);
-        assert!(intake_area(450.0 * DEG) > 1e-3);
-        assert!(exhaust_area(250.0 * DEG) > 1e-3);
+        assert_eq!(areas(100.0 * DEG)[0], 0.0);
+        assert!(areas(450.0 * DEG)[0] > 1e-3);
+        assert!(areas(250.0 * DEG)[1] > 1e-3);
+        // sin² lift: zero at the ends, the full lift (throat-limited area) mid-way
+        let mid = (INTAKE_OPENS + INTAKE_CLOSES) / 2.0;
+        let full = 2.0 * INTAKE_VALVE.2 * std::f64::consts::PI * INTAKE_VALVE.0 * INTAKE_VALVE.1.min(0.25 * INTAKE_VALVE.0);
+        assert!((areas(mid)[0] - full).abs() < 1e-12);
+        assert!(areas(INTAKE_OPENS + 1e-3)[0] < 1e-7);
         assert!(valves_closed(20.0 * DEG));
         assert!(valves_closed(600.0 * DEG));
         assert!(!valves_closed(200.0 * DEG));

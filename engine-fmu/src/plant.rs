@@ -11,7 +11,7 @@ use crate::cyclic_variation::MarsagliaPolar;
 use crate::fuel_system::{self, Rail};
 use crate::gas::{self, GAS_CONSTANT};
 use crate::exhaust_port;
-use crate::gas_exchange::{self, FlowSide, Plenum};
+use crate::gas_exchange::{self, FlowSide, LiftPhaseOffsets, Plenum, ShaftLiftPhases};
 use crate::geometry::{self, DISPLACEMENT};
 use crate::heat_transfer::{self, ClosingState};
 use crate::intercooler;
@@ -110,6 +110,8 @@ pub struct Plant {
     /// so one `sin_cos` of the shaft angle per step gives every cylinder's by angle differences
     pub phase: [f64; CYLINDERS],
     pub phase_sin_cos: [[f64; 2]; CYLINDERS],
+    /// each cylinder's constants for its valves' lift phases (with `phase`)
+    pub lift_phase_offsets: [LiftPhaseOffsets; CYLINDERS],
     /// pilot, main and post injection not yet started this cycle (armed at inlet closing, so a
     /// start of injection that moves while the crank passes it still fires exactly once)
     pub injection_armed: [[bool; CYLINDERS]; 3],
@@ -223,6 +225,7 @@ impl Plant {
             previous_local_angle: [0.0; CYLINDERS],
             phase: [f64::NAN; CYLINDERS],
             phase_sin_cos: [[0.0; 2]; CYLINDERS],
+            lift_phase_offsets: [LiftPhaseOffsets::new(0.0); CYLINDERS],
             injection_armed: [[false; CYLINDERS]; 3],
             sums: [CycleSums::default(); CYLINDERS],
             last_sums: [CycleSums::default(); CYLINDERS],
@@ -313,14 +316,17 @@ impl Plant {
         let mut indicated_torque = 0.0;
         let mean_p_max = self.results.p_max.iter().sum::<f64>() / CYLINDERS as f64;
         for k in 0..CYLINDERS {
-            let phase = firing_phase(k) + c.tdc_offset[k];
+            // in [0, 4π): the local angle is the shaft's less the phase, plus a cycle before it
+            let phase = geometry::wrap_cycle(firing_phase(k) + c.tdc_offset[k]);
             if phase != self.phase[k] {
                 let (sin, cos) = phase.sin_cos();
                 self.phase[k] = phase;
                 self.phase_sin_cos[k] = [sin, cos];
+                self.lift_phase_offsets[k] = LiftPhaseOffsets::new(phase);
             }
         }
         let (shaft_sin, shaft_cos) = self.crank_angle.sin_cos();
+        let shaft_lift_phases = ShaftLiftPhases::new(self.crank_angle);
         // the half step's turn, the same for every cylinder: its positions by rotation
         let (half_sin, half_cos) = (omega * 0.5 * dt).sin_cos();
 
@@ -366,7 +372,8 @@ impl Plant {
                 let sums = &mut self.sums[k];
                 let gamma = gas::gamma(t, x);
                 let h = gas::enthalpy(t, x);
-                let intake_area = gas_exchange::intake_area(theta) * self.charge_factor[k];
+                let [intake_phase, exhaust_phase] = shaft_lift_phases.sines(&self.lift_phase_offsets[k], self.crank_angle < self.phase[k]);
+                let intake_area = gas_exchange::intake_area(theta, intake_phase) * self.charge_factor[k];
                 let cylinder_side =
                     FlowSide { pressure: p, ln_pressure: gas_now.ln_pressure, temperature: t, gamma, ln_critical_base: f64::NAN };
                 if intake_area > 0.0 {
@@ -386,7 +393,7 @@ impl Plant {
                         sums.mass_out -= flow;
                     }
                 }
-                let exhaust_area = gas_exchange::exhaust_area(theta);
+                let exhaust_area = gas_exchange::exhaust_area(theta, exhaust_phase);
                 if exhaust_area > 0.0 {
                     let b = bank(k);
                     let (_, _, xm, _, hm) = manifold_state[b];

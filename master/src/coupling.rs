@@ -240,11 +240,11 @@ impl Pair {
         Ok(())
     }
 
-    /// Steps the engine alone (the controller's last commands held).
+    /// Steps the engine alone, the controller's last commands held (the benchmark's engine
+    /// figure). The controller stays at the time it had: from here on the pair is the engine's.
     pub fn step_engine(&mut self) -> Result<(), String> {
         let t = self.time();
         self.engine.do_step(t, self.step)?;
-        self.controller.do_step(t, self.step)?;
         self.steps += 1;
         Ok(())
     }
