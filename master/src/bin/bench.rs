@@ -32,14 +32,6 @@ fn median(mut values: Vec<f64>) -> f64 {
     values[values.len() / 2]
 }
 
-fn repeated(repeats: usize, mut f: impl FnMut() -> Result<f64, String>) -> Result<f64, String> {
-    let mut values = Vec::with_capacity(repeats);
-    for _ in 0..repeats {
-        values.push(f()?);
-    }
-    Ok(median(values))
-}
-
 /// Resident memory of this process, MB (Linux /proc).
 fn resident_mb() -> f64 {
     let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
@@ -79,14 +71,18 @@ fn run() -> Result<(), String> {
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../dist"));
     let repeats: usize = args.get(1).map(|r| r.parse().map_err(|_| "REPEATS must be a number".to_string())).transpose()?.unwrap_or(3);
     let (rated, idle) = (&RATED, &IDLE);
-    let engine_rtf = repeated(repeats, || real_time_factor(&dist, rated, 1e-4, 10.0, true))?;
-    let pair_rtf = repeated(repeats, || real_time_factor(&dist, rated, 1e-4, 10.0, false))?;
-    let idle_rtf = repeated(repeats, || real_time_factor(&dist, idle, 1e-4, 10.0, true))?;
-    let scaling = repeated(repeats, || {
+    // the repeats round-robin, so a slow spell of a shared machine spreads over all figures
+    // instead of spoiling one of them
+    let mut runs: [Vec<f64>; 4] = Default::default();
+    for _ in 0..repeats {
+        runs[0].push(real_time_factor(&dist, rated, 1e-4, 10.0, true)?);
+        runs[1].push(real_time_factor(&dist, rated, 1e-4, 10.0, false)?);
+        runs[2].push(real_time_factor(&dist, idle, 1e-4, 10.0, true)?);
         let long = real_time_factor(&dist, rated, 1e-4, 20.0, true)? * 20.0;
         let short = real_time_factor(&dist, rated, 1e-4, 5.0, true)? * 5.0;
-        Ok(long / short)
-    })?;
+        runs[3].push(long / short);
+    }
+    let [engine_rtf, pair_rtf, idle_rtf, scaling] = runs.map(median);
     let memory = memory_per_engine(&dist)?;
     println!("| benchmark (median of {repeats}) | value |");
     println!("|---|---|");
