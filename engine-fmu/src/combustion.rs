@@ -61,7 +61,7 @@ pub struct CombustionState {
 
 /// Fuel burned in `dt`, kg, after adding `injected` kg at spray velocity `spray_velocity`
 /// (`ln_volume`, the log of the cylinder volume, is only read once ignited, with fuel left).
-#[inline]
+#[inline(always)]
 #[allow(clippy::too_many_arguments)]
 pub fn burn(
     state: &mut CombustionState,

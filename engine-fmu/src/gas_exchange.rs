@@ -180,7 +180,7 @@ fn psi(ratio: f64, ln_ratio: f64, gamma: f64) -> f64 {
 }
 
 /// Signed flow from side a to side b through one orifice, kg/s.
-#[inline]
+#[inline(always)]
 pub fn signed_flow(area: f64, a: &FlowSide, b: &FlowSide) -> f64 {
     if area <= 0.0 {
         return 0.0;
