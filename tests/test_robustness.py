@@ -108,6 +108,25 @@ def run_pair(engine, controller, seconds, load, engine_values=None, events=(), r
     return out
 
 
+def test_a_refused_call_inside_a_pair_step_raises_and_the_pair_goes_on(engine, controller):
+    # the step's calls bypass fmpy's wrapper: a refusal still raises as fmpy would, naming the call
+    pair = Pair(engine, controller, step=1e-3)
+    try:
+        pair.run(0.1)
+        pair.load = lambda t: math.nan
+        with pytest.raises(FMICallException, match="fmi2SetReal"):
+            pair.step()
+        with pytest.raises(FMICallException, match="fmi2SetReal"):
+            pair.drive("coolant_temperature", lambda t: -5.0)
+            pair.load = None
+            pair.step()
+        pair.drivers.clear()
+        pair.run(0.1)
+        assert finite(pair.engine) and pair.engine.get("crank_speed") > 100.0
+    finally:
+        pair.free()
+
+
 def test_an_overload_stalls_the_engine_cleanly(engine, controller):
     # four times rated torque from 4 s on: the governor's torque curve cannot hold it
     d = run_pair(engine, controller, 16.0, lambda t: RATED_TORQUE * min(t / 4.0, 1.0) if t < 4.0 else 1e5)

@@ -1,18 +1,34 @@
 """A fixed-step co-simulation master for the engine and controller FMUs through fmpy's
 low-level `FMU2Slave`: each controller output that is an engine input, and each engine output
 that is a controller input, is exchanged at every communication point (Jacobi: both step from
-the same values), through ctypes buffers allocated once."""
+the same values), through ctypes buffers allocated once. The calls of every step go to the C
+functions of the library fmpy loaded (with fmpy's argument types) and check the status here:
+fmpy's per-call wrapper (its call logger, a dictionary lookup) costs more than the FMU's
+fmi2SetReal; every other call goes through fmpy as usual."""
 
 import math
 
 import numpy as np
-from fmpy.fmi2 import fmi2Boolean, fmi2Integer, fmi2Real, fmi2ValueReference
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import fmi2Boolean, fmi2Integer, fmi2Real, fmi2ValueReference, fmi2Warning
 
 RPM = math.pi / 30.0
 RATED_TORQUE = 22_920.0
 
 TYPES = ("Real", "Integer", "Boolean")
 BUFFER = {"Real": fmi2Real, "Integer": fmi2Integer, "Boolean": fmi2Boolean}
+
+
+def c_function(slave, name):
+    """The C function `name` of an fmpy slave's library: ctypes hands out one function object
+    per name, the one fmpy gave its argument and result types."""
+    return getattr(slave.fmu.dll, name)
+
+
+def checked(name, status):
+    """Raises as fmpy would for a status worse than a warning."""
+    if status > fmi2Warning:
+        raise FMICallException(function=name, status=status)
 
 
 class Link:
@@ -38,15 +54,19 @@ class Link:
             source_refs = (fmi2ValueReference * n)(*[a for a, _ in pairs])
             target_refs = (fmi2ValueReference * n)(*[b for _, b in pairs])
             buffer = (BUFFER[t] * n)()
-            get = getattr(source.fmu, f"fmi2Get{t}")
-            put = getattr(target.fmu, f"fmi2Set{t}")
+            get = c_function(source, f"fmi2Get{t}")
+            put = c_function(target, f"fmi2Set{t}")
             self.parts.append((get, put, source_refs, target_refs, n, buffer))
 
     def transfer(self):
         source, target = self.source.fmu.component, self.target.fmu.component
         for get, put, source_refs, target_refs, n, buffer in self.parts:
-            get(source, source_refs, n, buffer)
-            put(target, target_refs, n, buffer)
+            status = get(source, source_refs, n, buffer)
+            if status > fmi2Warning:
+                checked(get.__name__, status)
+            status = put(target, target_refs, n, buffer)
+            if status > fmi2Warning:
+                checked(put.__name__, status)
 
 
 class Pair:
@@ -67,8 +87,8 @@ class Pair:
         self.drivers = []
         # the C functions, components and buffers every step uses, looked up once
         self._engine_component, self._controller_component = self.engine.fmu.component, self.controller.fmu.component
-        self._set_engine_real = self.engine.fmu.fmi2SetReal
-        self._engine_step, self._controller_step = self.engine.fmu.fmi2DoStep, self.controller.fmu.fmi2DoStep
+        self._set_engine_real = c_function(self.engine, "fmi2SetReal")
+        self._engine_step, self._controller_step = c_function(self.engine, "fmi2DoStep"), c_function(self.controller, "fmi2DoStep")
         self._load_vr = (fmi2ValueReference * 1)(self.engine.vr("load_torque"))
         self._load = (fmi2Real * 1)()
         self.engine.start(values=engine_values or {})
@@ -82,7 +102,7 @@ class Pair:
         v = slave.vars[name]
         refs = (fmi2ValueReference * 1)(v.valueReference)
         buffer = (BUFFER[v.type] * 1)()
-        self.drivers.append((getattr(slave.fmu, f"fmi2Set{v.type}"), slave.fmu.component, refs, buffer, function))
+        self.drivers.append((c_function(slave, f"fmi2Set{v.type}"), slave.fmu.component, refs, buffer, function))
 
     @property
     def time(self):
@@ -100,13 +120,13 @@ class Pair:
         t = self.time
         for put, component, refs, buffer, function in self.drivers:
             buffer[0] = function(t)
-            put(component, refs, 1, buffer)
+            checked(put.__name__, put(component, refs, 1, buffer))
         if self.load is not None:
             self._load[0] = self.load(t)
-            self._set_engine_real(self._engine_component, self._load_vr, 1, self._load)
+            checked("fmi2SetReal", self._set_engine_real(self._engine_component, self._load_vr, 1, self._load))
         self.to_engine.transfer()
-        self._engine_step(self._engine_component, t, self.step_size, 1)
-        self._controller_step(self._controller_component, t, self.step_size, 1)
+        checked("fmi2DoStep", self._engine_step(self._engine_component, t, self.step_size, 1))
+        checked("fmi2DoStep", self._controller_step(self._controller_component, t, self.step_size, 1))
         self.to_controller.transfer()
         self.n += 1
 
