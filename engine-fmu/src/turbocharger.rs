@@ -50,7 +50,8 @@ pub struct CompressorPoint {
 pub fn compressor(speed: f64, inlet_pressure: f64, inlet_temperature: f64, outlet_pressure: f64) -> CompressorPoint {
     let tip_speed = (speed * COMPRESSOR_DIAMETER / 2.0).max(1.0);
     let ratio = (outlet_pressure / inlet_pressure).max(1.0);
-    let head = CP_AIR * inlet_temperature * (ratio.powf((KAPPA_AIR - 1.0) / KAPPA_AIR) - 1.0);
+    // the isentropic temperature ratio r^((κ−1)/κ) from one ln and one exp (cheaper than powf)
+    let head = CP_AIR * inlet_temperature * (((KAPPA_AIR - 1.0) / KAPPA_AIR * ratio.ln()).exp() - 1.0);
     let psi = head / (tip_speed * tip_speed);
     let phi = if psi >= HEAD_AT_ZERO_FLOW { 0.0 } else { CHOKE_FLOW * (1.0 - psi / HEAD_AT_ZERO_FLOW).sqrt() };
     let density = inlet_pressure / (287.0 * inlet_temperature);
@@ -71,7 +72,7 @@ pub fn compressor(speed: f64, inlet_pressure: f64, inlet_temperature: f64, outle
 /// Turbine power, W, for a gas flow through it at inlet state and outlet pressure.
 pub fn turbine_power(speed: f64, mass_flow: f64, inlet_pressure: f64, inlet_temperature: f64, outlet_pressure: f64) -> f64 {
     let ratio = (outlet_pressure / inlet_pressure).min(1.0);
-    let drop = CP_EXHAUST * inlet_temperature * (1.0 - ratio.powf((KAPPA_EXHAUST - 1.0) / KAPPA_EXHAUST));
+    let drop = CP_EXHAUST * inlet_temperature * (1.0 - ((KAPPA_EXHAUST - 1.0) / KAPPA_EXHAUST * ratio.ln()).exp());
     if drop <= 0.0 {
         return 0.0;
     }
