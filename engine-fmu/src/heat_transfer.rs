@@ -88,12 +88,8 @@ pub fn closed_pressure_velocity_ln(pressure: f64, ln_volume: f64, mean_piston_sp
 #[inline]
 pub fn wall_heat_flow(ln_pressure_velocity: f64, temperature: f64, ln_temperature: f64, geometry: &Kinematics, heat_load: f64) -> f64 {
     let alpha = WOSCHNI_MULTIPLIER * 3.26 * BORE_FACTOR * (0.8 * ln_pressure_velocity - 0.53 * ln_temperature).exp();
-    // Σ A_i (T − T_wall,i) with T_wall,i = T_coolant + (T_rated,i − T_coolant) · load
-    let load = heat_load.clamp(0.0, 1.5);
-    let [head, piston, liner] = RATED_WALL_TEMPERATURES.map(|rated| rated - JACKET_COOLANT_TEMPERATURE);
-    let area = geometry.area_head + geometry.area_piston + geometry.area_liner;
-    let wall_rise = geometry.area_head * head + geometry.area_piston * piston + geometry.area_liner * liner;
-    alpha * (area * (temperature - JACKET_COOLANT_TEMPERATURE) - load * wall_rise)
+    let [head, piston, liner] = wall_temperatures(heat_load);
+    alpha * (geometry.area_head * (temperature - head) + geometry.area_piston * (temperature - piston) + geometry.area_liner * (temperature - liner))
 }
 
 #[cfg(test)]

@@ -1,10 +1,10 @@
 //! fmi2Get*/fmi2Set* copy whole blocks of consecutive value references: whatever order and
 //! grouping a master uses, it reads back what it wrote, and a refused call writes nothing.
 
-use std::ffi::CString;
+mod common;
 
 use fmi_export::api;
-use fmi_export::ffi::{CallbackFunctions, Component, CO_SIMULATION};
+use fmi_export::ffi::Component;
 use fmi_export::{Logger, Model, Status};
 use serde::{Deserialize, Serialize};
 use signals::{Interface, Values};
@@ -28,19 +28,8 @@ impl Model for HoldingModel {
     }
 }
 
-fn running_instance() -> Component {
-    let callbacks =
-        CallbackFunctions { logger: None, allocate_memory: None, free_memory: None, step_finished: None, component_environment: std::ptr::null_mut() };
-    let name = CString::new("holding").unwrap();
-    let guid = CString::new(HoldingModel::interface().guid()).unwrap();
-    let c = unsafe { api::instantiate::<HoldingModel>(name.as_ptr(), CO_SIMULATION, guid.as_ptr(), std::ptr::null(), &callbacks, 0, 0) };
-    assert!(!c.is_null());
-    unsafe {
-        assert_eq!(api::setup_experiment::<HoldingModel>(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok as i32);
-        assert_eq!(api::enter_initialization_mode::<HoldingModel>(c), Status::Ok as i32);
-        assert_eq!(api::exit_initialization_mode::<HoldingModel>(c), Status::Ok as i32);
-    }
-    c
+fn running_instance(name: &str) -> Component {
+    common::running_instance::<HoldingModel>(name)
 }
 
 fn get(c: Component, vrs: &[u32]) -> Vec<f64> {
@@ -84,7 +73,7 @@ fn blocks_are_consecutive_and_uniform() {
 #[test]
 fn any_order_and_grouping_reads_back_what_was_written() {
     let p = signals::engine::ports();
-    let c = running_instance();
+    let c = running_instance("holding");
     let soi = refs(p.main_soi);
     let duration = refs(p.main_duration);
     // in order; reversed; interleaved with another array; a block entered in its middle
@@ -109,7 +98,7 @@ fn any_order_and_grouping_reads_back_what_was_written() {
 #[test]
 fn a_bad_value_inside_a_block_refuses_the_whole_call() {
     let p = signals::engine::ports();
-    let c = running_instance();
+    let c = running_instance("holding");
     let soi = refs(p.main_soi);
     let before = get(c, &soi);
     for bad in [f64::NAN, f64::INFINITY, 1e300] {

@@ -1,10 +1,10 @@
 //! A panic inside a model never unwinds into the master: the call returns fmi2Fatal, the
 //! instance refuses everything but fmi2FreeInstance, and other instances are untouched.
 
-use std::ffi::CString;
+mod common;
 
 use fmi_export::api;
-use fmi_export::ffi::{CallbackFunctions, Component, CO_SIMULATION};
+use fmi_export::ffi::Component;
 use fmi_export::{Logger, Model, Status};
 use serde::{Deserialize, Serialize};
 use signals::{Interface, Values};
@@ -32,25 +32,7 @@ impl Model for PanickingModel {
 }
 
 fn instantiate(name: &str) -> Component {
-    let callbacks = CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: std::ptr::null_mut(),
-    };
-    let name = CString::new(name).unwrap();
-    let guid = CString::new(PanickingModel::interface().guid()).unwrap();
-    let c = unsafe {
-        api::instantiate::<PanickingModel>(name.as_ptr(), CO_SIMULATION, guid.as_ptr(), std::ptr::null(), &callbacks, 0, 0)
-    };
-    assert!(!c.is_null());
-    unsafe {
-        assert_eq!(api::setup_experiment::<PanickingModel>(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok as i32);
-        assert_eq!(api::enter_initialization_mode::<PanickingModel>(c), Status::Ok as i32);
-        assert_eq!(api::exit_initialization_mode::<PanickingModel>(c), Status::Ok as i32);
-    }
-    c
+    common::running_instance::<PanickingModel>(name)
 }
 
 #[test]

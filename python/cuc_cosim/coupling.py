@@ -61,12 +61,8 @@ class Link:
     def transfer(self):
         source, target = self.source.fmu.component, self.target.fmu.component
         for get, put, source_refs, target_refs, n, buffer in self.parts:
-            status = get(source, source_refs, n, buffer)
-            if status > fmi2Warning:
-                checked(get.__name__, status)
-            status = put(target, target_refs, n, buffer)
-            if status > fmi2Warning:
-                checked(put.__name__, status)
+            checked(get.__name__, get(source, source_refs, n, buffer))
+            checked(put.__name__, put(target, target_refs, n, buffer))
 
 
 class Pair:
