@@ -27,6 +27,31 @@ fn real_time_factor(dist: &Path, setup: &OperatingPoint, step: f64, seconds: f64
     Ok(start.elapsed().as_secs_f64() / seconds)
 }
 
+/// Wall time of a 20 s run over that of a 5 s run, both settled at `setup` with the engine
+/// alone. The two runs advance in turns, a sixteenth of each at a time, each with its own clock:
+/// a slow spell of a shared machine then slows both alike instead of one of them, while a cost
+/// that grows with simulated time still shows in the long run's later turns.
+fn scaling(dist: &Path, setup: &OperatingPoint, step: f64) -> Result<f64, String> {
+    const TURNS: u64 = 16;
+    let mut long = settled(dist, setup, step)?;
+    let mut short = settled(dist, setup, step)?;
+    let (long_steps, short_steps) = ((20.0 / step / TURNS as f64).round() as u64, (5.0 / step / TURNS as f64).round() as u64);
+    let (mut long_wall, mut short_wall) = (0.0, 0.0);
+    for _ in 0..TURNS {
+        let start = Instant::now();
+        for _ in 0..long_steps {
+            long.step_engine()?;
+        }
+        long_wall += start.elapsed().as_secs_f64();
+        let start = Instant::now();
+        for _ in 0..short_steps {
+            short.step_engine()?;
+        }
+        short_wall += start.elapsed().as_secs_f64();
+    }
+    Ok(long_wall / short_wall)
+}
+
 fn median(mut values: Vec<f64>) -> f64 {
     values.sort_by(f64::total_cmp);
     values[values.len() / 2]
@@ -78,9 +103,7 @@ fn run() -> Result<(), String> {
         runs[0].push(real_time_factor(&dist, rated, 1e-4, 10.0, true)?);
         runs[1].push(real_time_factor(&dist, rated, 1e-4, 10.0, false)?);
         runs[2].push(real_time_factor(&dist, idle, 1e-4, 10.0, true)?);
-        let long = real_time_factor(&dist, rated, 1e-4, 20.0, true)? * 20.0;
-        let short = real_time_factor(&dist, rated, 1e-4, 5.0, true)? * 5.0;
-        runs[3].push(long / short);
+        runs[3].push(scaling(&dist, rated, 1e-4)?);
     }
     let [engine_rtf, pair_rtf, idle_rtf, scaling] = runs.map(median);
     let memory = memory_per_engine(&dist)?;
