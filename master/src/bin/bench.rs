@@ -8,14 +8,18 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use cuc_master::coupling::Slave;
+use cuc_master::coupling::{Pair, Slave};
 use cuc_master::operating_point::{settled, OperatingPoint, IDLE, RATED};
 
 /// Wall time per simulated second of `seconds` run after settling; the engine alone (commands
 /// held) or the pair.
 fn real_time_factor(dist: &Path, setup: &OperatingPoint, step: f64, seconds: f64, engine_only: bool) -> Result<f64, String> {
     let mut pair = settled(dist, setup, step)?;
-    let steps = (seconds / step).round() as u64;
+    Ok(timed_steps(&mut pair, (seconds / step).round() as u64, engine_only)? / seconds)
+}
+
+/// Wall time, s, of `steps` communication steps of the engine alone or of the pair.
+fn timed_steps(pair: &mut Pair, steps: u64, engine_only: bool) -> Result<f64, String> {
     let start = Instant::now();
     for _ in 0..steps {
         if engine_only {
@@ -24,30 +28,22 @@ fn real_time_factor(dist: &Path, setup: &OperatingPoint, step: f64, seconds: f64
             pair.step()?;
         }
     }
-    Ok(start.elapsed().as_secs_f64() / seconds)
+    Ok(start.elapsed().as_secs_f64())
 }
 
 /// Wall time of a 20 s run over that of a 5 s run, both settled at `setup` with the engine
 /// alone. The two runs advance in turns, a sixteenth of each at a time, each with its own clock:
 /// a slow spell of a shared machine then slows both alike instead of one of them, while a cost
 /// that grows with simulated time still shows in the long run's later turns.
-fn scaling(dist: &Path, setup: &OperatingPoint, step: f64) -> Result<f64, String> {
+fn scaling_in_turns(dist: &Path, setup: &OperatingPoint, step: f64) -> Result<f64, String> {
     const TURNS: u64 = 16;
     let mut long = settled(dist, setup, step)?;
     let mut short = settled(dist, setup, step)?;
     let (long_steps, short_steps) = ((20.0 / step / TURNS as f64).round() as u64, (5.0 / step / TURNS as f64).round() as u64);
     let (mut long_wall, mut short_wall) = (0.0, 0.0);
     for _ in 0..TURNS {
-        let start = Instant::now();
-        for _ in 0..long_steps {
-            long.step_engine()?;
-        }
-        long_wall += start.elapsed().as_secs_f64();
-        let start = Instant::now();
-        for _ in 0..short_steps {
-            short.step_engine()?;
-        }
-        short_wall += start.elapsed().as_secs_f64();
+        long_wall += timed_steps(&mut long, long_steps, true)?;
+        short_wall += timed_steps(&mut short, short_steps, true)?;
     }
     Ok(long_wall / short_wall)
 }
@@ -103,7 +99,7 @@ fn run() -> Result<(), String> {
         runs[0].push(real_time_factor(&dist, rated, 1e-4, 10.0, true)?);
         runs[1].push(real_time_factor(&dist, rated, 1e-4, 10.0, false)?);
         runs[2].push(real_time_factor(&dist, idle, 1e-4, 10.0, true)?);
-        runs[3].push(scaling(&dist, rated, 1e-4)?);
+        runs[3].push(scaling_in_turns(&dist, rated, 1e-4)?);
     }
     let [engine_rtf, pair_rtf, idle_rtf, scaling] = runs.map(median);
     let memory = memory_per_engine(&dist)?;
