@@ -1,5 +1,6 @@
 """The fmpy half of scripts/bench: the pair through fmpy's FMU2Slave (the cuc_cosim package), strategy 1,
-rated load, 1 ms communication step, 10 s after settling; prints the real-time factor."""
+rated load, 1 ms communication step, 10 s after settling; prints the median real-time factor of
+the repeats and their lowest and highest."""
 
 import pathlib
 import statistics
@@ -27,7 +28,8 @@ def main():
     engine = Unpacked(str(ROOT / "dist" / "CHD622V20_Engine.fmu"))
     controller = Unpacked(str(ROOT / "dist" / "CUC_Controller.fmu"))
     try:
-        print(statistics.median(once(engine, controller) for _ in range(repeats)))
+        runs = [once(engine, controller) for _ in range(repeats)]
+        print(statistics.median(runs), min(runs), max(runs))
     finally:
         engine.cleanup()
         controller.cleanup()

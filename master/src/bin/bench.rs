@@ -48,9 +48,11 @@ fn scaling_in_turns(dist: &Path, setup: &OperatingPoint, step: f64) -> Result<f6
     Ok(long_wall / short_wall)
 }
 
-fn median(mut values: Vec<f64>) -> f64 {
+/// Median, lowest and highest of the repeats: the median is the figure, the range shows how much
+/// the machine swung while they ran.
+fn summary(mut values: Vec<f64>) -> (f64, f64, f64) {
     values.sort_by(f64::total_cmp);
-    values[values.len() / 2]
+    (values[values.len() / 2], values[0], values[values.len() - 1])
 }
 
 /// Resident memory of this process, MB (Linux /proc).
@@ -101,22 +103,26 @@ fn run() -> Result<(), String> {
         runs[2].push(real_time_factor(&dist, idle, 1e-4, 10.0, true)?);
         runs[3].push(scaling_in_turns(&dist, rated, 1e-4)?);
     }
-    let [engine_rtf, pair_rtf, idle_rtf, scaling] = runs.map(median);
+    let [engine, pair, idle, scaling] = runs.map(summary);
+    let (engine_rtf, pair_rtf, idle_rtf) = (engine.0, pair.0, idle.0);
     let memory = memory_per_engine(&dist)?;
-    println!("| benchmark (median of {repeats}) | value |");
-    println!("|---|---|");
-    println!("| engine alone, rated, step 1e-4 s: wall / simulated time | {engine_rtf:.4} |");
-    println!("| pair (native master, strategy 1), rated, step 1e-4 s | {pair_rtf:.4} |");
-    println!("| engine alone, idle 600 r/min, step 1e-4 s | {idle_rtf:.4} |");
-    println!("| wall time of 20 s over 5 s (linear: 4) | {scaling:.3} |");
-    println!("| resident memory per engine instance, MB | {memory:.2} |");
+    let row = |label: &str, (median, low, high): (f64, f64, f64), digits: usize| {
+        println!("| {label} | {median:.digits$} | {low:.digits$}–{high:.digits$} |");
+    };
+    println!("| benchmark | median of {repeats} | range |");
+    println!("|---|---|---|");
+    row("engine alone, rated, step 1e-4 s: wall / simulated time", engine, 4);
+    row("pair (native master, strategy 1), rated, step 1e-4 s", pair, 4);
+    row("engine alone, idle 600 r/min, step 1e-4 s", idle, 4);
+    row("wall time of 20 s over 5 s (linear: 4)", scaling, 3);
+    println!("| resident memory per engine instance, MB | {memory:.2} | |");
     println!(
         "{}",
         serde_json::json!({
             "engine_rtf": engine_rtf,
             "pair_native_rtf": pair_rtf,
             "engine_rtf_idle": idle_rtf,
-            "scaling_20s_over_5s": scaling,
+            "scaling_20s_over_5s": scaling.0,
             "peak_rss_mb_per_engine": memory,
         })
     );
