@@ -1,11 +1,14 @@
 """A fixed-step co-simulation master for the engine and controller FMUs through fmpy's
 low-level `FMU2Slave`: each controller output that is an engine input, and each engine output
 that is a controller input, is exchanged at every communication point (Jacobi: both step from
-the same values), through ctypes buffers allocated once. The calls of every step go to the C
-functions of the library fmpy loaded (with fmpy's argument types) and check the status here:
-fmpy's per-call wrapper (its call logger, a dictionary lookup) costs more than the FMU's
-fmi2SetReal; every other call goes through fmpy as usual."""
+the same values), through ctypes buffers allocated once. The calls of every step go straight to
+the C functions of the library fmpy loaded and check the status here: fmpy's per-call wrapper
+(its call logger, a dictionary lookup) costs more than the FMU's fmi2SetReal, and so does
+ctypes' conversion of each argument through fmpy's argument types, so the step calls prototypes
+without argument types and pass ctypes objects of exactly the C types, made once. Every other
+call goes through fmpy as usual."""
 
+import ctypes
 import math
 
 import numpy as np
@@ -20,9 +23,23 @@ BUFFER = {"Real": fmi2Real, "Integer": fmi2Integer, "Boolean": fmi2Boolean}
 
 
 def c_function(slave, name):
-    """The C function `name` of an fmpy slave's library: ctypes hands out one function object
-    per name, the one fmpy gave its argument and result types."""
-    return getattr(slave.fmu.dll, name)
+    """A function object of its own for the C function `name` of an fmpy slave's library,
+    without argument types: each call passes ctypes objects of the C types, which ctypes hands
+    on as they are (fmpy's object for the same function, `getattr(dll, name)`, keeps its types)."""
+    function = slave.fmu.dll[name]
+    function.argtypes = None
+    function.restype = ctypes.c_int
+    return function
+
+
+def c_component(slave):
+    """The slave's fmi2Component as the C argument."""
+    return ctypes.c_void_p(slave.fmu.component)
+
+
+def c_size(n):
+    """A count as the C argument (size_t)."""
+    return ctypes.c_size_t(n)
 
 
 def checked(name, status):
@@ -56,10 +73,11 @@ class Link:
             buffer = (BUFFER[t] * n)()
             get = c_function(source, f"fmi2Get{t}")
             put = c_function(target, f"fmi2Set{t}")
-            self.parts.append((get, put, source_refs, target_refs, n, buffer))
+            self.parts.append((get, put, source_refs, target_refs, c_size(n), buffer))
+        self._source, self._target = c_component(source), c_component(target)
 
     def transfer(self):
-        source, target = self.source.fmu.component, self.target.fmu.component
+        source, target = self._source, self._target
         for get, put, source_refs, target_refs, n, buffer in self.parts:
             checked(get.__name__, get(source, source_refs, n, buffer))
             checked(put.__name__, put(target, target_refs, n, buffer))
@@ -81,12 +99,15 @@ class Pair:
         self.load = None
         # inputs driven by a function of time, set before every step: (set, component, refs, buffer, f)
         self.drivers = []
-        # the C functions, components and buffers every step uses, looked up once
-        self._engine_component, self._controller_component = self.engine.fmu.component, self.controller.fmu.component
+        # the C functions, components, counts and buffers every step uses, made once
+        self._engine_component, self._controller_component = c_component(self.engine), c_component(self.controller)
         self._set_engine_real = c_function(self.engine, "fmi2SetReal")
         self._engine_step, self._controller_step = c_function(self.engine, "fmi2DoStep"), c_function(self.controller, "fmi2DoStep")
         self._load_vr = (fmi2ValueReference * 1)(self.engine.vr("load_torque"))
         self._load = (fmi2Real * 1)()
+        self._one = c_size(1)
+        self._no_set_prior_state = ctypes.c_int(1)  # fmi2True: the master never rolls back
+        self._step_size = ctypes.c_double(step)
         self.engine.start(values=engine_values or {})
         self.to_controller.transfer()
         values = {"start_request": True, **(controller_values or {})} if start_request else dict(controller_values or {})
@@ -98,7 +119,7 @@ class Pair:
         v = slave.vars[name]
         refs = (fmi2ValueReference * 1)(v.valueReference)
         buffer = (BUFFER[v.type] * 1)()
-        self.drivers.append((c_function(slave, f"fmi2Set{v.type}"), slave.fmu.component, refs, buffer, function))
+        self.drivers.append((c_function(slave, f"fmi2Set{v.type}"), c_component(slave), refs, buffer, function))
 
     @property
     def time(self):
@@ -109,6 +130,7 @@ class Pair:
         self.segment_start = self.time
         self.n = 0
         self.step_size = step
+        self._step_size.value = step
 
     def step(self):
         """One communication step of both: driven inputs, commands to the engine, both step
@@ -116,13 +138,14 @@ class Pair:
         t = self.time
         for put, component, refs, buffer, function in self.drivers:
             buffer[0] = function(t)
-            checked(put.__name__, put(component, refs, 1, buffer))
+            checked(put.__name__, put(component, refs, self._one, buffer))
         if self.load is not None:
             self._load[0] = self.load(t)
-            checked("fmi2SetReal", self._set_engine_real(self._engine_component, self._load_vr, 1, self._load))
+            checked("fmi2SetReal", self._set_engine_real(self._engine_component, self._load_vr, self._one, self._load))
         self.to_engine.transfer()
-        checked("fmi2DoStep", self._engine_step(self._engine_component, t, self.step_size, 1))
-        checked("fmi2DoStep", self._controller_step(self._controller_component, t, self.step_size, 1))
+        now = ctypes.c_double(t)
+        checked("fmi2DoStep", self._engine_step(self._engine_component, now, self._step_size, self._no_set_prior_state))
+        checked("fmi2DoStep", self._controller_step(self._controller_component, now, self._step_size, self._no_set_prior_state))
         self.to_controller.transfer()
         self.n += 1
 
