@@ -37,11 +37,6 @@ def c_component(slave):
     return ctypes.c_void_p(slave.fmu.component)
 
 
-def c_size(n):
-    """A count as the C argument (size_t)."""
-    return ctypes.c_size_t(n)
-
-
 def checked(name, status):
     """Raises as fmpy would for a status worse than a warning."""
     if status > fmi2Warning:
@@ -73,7 +68,7 @@ class Link:
             buffer = (BUFFER[t] * n)()
             get = c_function(source, f"fmi2Get{t}")
             put = c_function(target, f"fmi2Set{t}")
-            self.parts.append((get, put, source_refs, target_refs, c_size(n), buffer))
+            self.parts.append((get, put, source_refs, target_refs, ctypes.c_size_t(n), buffer))
         self._source, self._target = c_component(source), c_component(target)
 
     def transfer(self):
@@ -89,7 +84,8 @@ class Pair:
     def __init__(self, engine, controller, engine_values=None, controller_values=None, step=1e-3, start_request=True):
         self.engine = engine.slave(instance_name="engine")
         self.controller = controller.slave(instance_name="controller")
-        self.step_size = step
+        # the communication step, held as the C argument of fmi2DoStep (`step_size` reads it)
+        self._step_size = ctypes.c_double(step)
         # time = segment start + n·h within a segment of constant step, never accumulated
         self.segment_start = 0.0
         self.n = 0
@@ -105,9 +101,8 @@ class Pair:
         self._engine_step, self._controller_step = c_function(self.engine, "fmi2DoStep"), c_function(self.controller, "fmi2DoStep")
         self._load_vr = (fmi2ValueReference * 1)(self.engine.vr("load_torque"))
         self._load = (fmi2Real * 1)()
-        self._one = c_size(1)
+        self._one = ctypes.c_size_t(1)
         self._no_set_prior_state = ctypes.c_int(1)  # fmi2True: the master never rolls back
-        self._step_size = ctypes.c_double(step)
         self.engine.start(values=engine_values or {})
         self.to_controller.transfer()
         values = {"start_request": True, **(controller_values or {})} if start_request else dict(controller_values or {})
@@ -122,6 +117,10 @@ class Pair:
         self.drivers.append((c_function(slave, f"fmi2Set{v.type}"), c_component(slave), refs, buffer, function))
 
     @property
+    def step_size(self):
+        return self._step_size.value
+
+    @property
     def time(self):
         return self.segment_start + self.n * self.step_size
 
@@ -129,7 +128,6 @@ class Pair:
         """Changes the communication step from now on."""
         self.segment_start = self.time
         self.n = 0
-        self.step_size = step
         self._step_size.value = step
 
     def step(self):
