@@ -8,6 +8,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::elementary::{exp, ln};
+
 /// Lower heating value of diesel fuel, J/kg.
 pub const LOWER_HEATING_VALUE: f64 = 42.7e6;
 /// Stoichiometric air/fuel ratio.
@@ -37,9 +39,9 @@ pub const CALIBRATION: McmConstants = McmConstants {
 };
 
 /// Wolfer ignition delay, s: τ = 0.44 ms · p[bar]^-1.19 · exp(4650 / T).
-#[inline]
+#[inline(always)]
 pub fn ignition_delay(pressure: f64, temperature: f64) -> f64 {
-    0.44e-3 * (-1.19 * (pressure * 1e-5).ln() + 4650.0 / temperature).exp()
+    0.44e-3 * exp(-1.19 * ln(pressure * 1e-5) + 4650.0 / temperature)
 }
 
 /// Combustion state of one cylinder within its cycle.
@@ -105,7 +107,7 @@ pub fn burn(
     // equation 2: premixed, Arrhenius rate growing with (t − t_ign)²
     let t = state.time_since_ignition;
     let premixed = if state.premixed_fuel > 0.0 {
-        let premixed_rate = c.premixed * (-c.activation_temperature / temperature).exp() * t * t;
+        let premixed_rate = c.premixed * exp(-c.activation_temperature / temperature) * t * t;
         state.premixed_fuel * (premixed_rate * dt).min(1.0)
     } else {
         0.0
@@ -114,7 +116,7 @@ pub fn burn(
     let diffusion = if state.diffusion_fuel > 0.0 {
         let k = state.turbulence + 1.5 * mean_piston_speed * mean_piston_speed;
         // V^(-1/3) as exp(-ln V / 3): libm's cbrt costs about twice a log and an exp here
-        let diffusion_rate = c.diffusion * oxygen_availability * k.sqrt() * (-ln_volume / 3.0).exp();
+        let diffusion_rate = c.diffusion * oxygen_availability * k.sqrt() * exp(-ln_volume / 3.0);
         state.diffusion_fuel * (diffusion_rate * dt).min(1.0)
     } else {
         0.0

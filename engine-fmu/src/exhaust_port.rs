@@ -3,6 +3,7 @@
 //! correlation for exhaust ports, Nu = 0.0483 Re^0.783 (Caton & Heywood, Int. J. Heat Mass
 //! Transfer 24, 1981), applied as a heat exchanger with a wall at constant temperature.
 
+use crate::elementary::{exp, ln};
 use crate::gas;
 
 /// Two ports per cylinder, each of this hydraulic diameter and length to the cylinder-outlet thermocouple, m.
@@ -24,18 +25,18 @@ const REYNOLDS_EXPONENT: f64 = 0.783 - 1.0;
 /// units is 0.0483 · 4 L / (Pr d) · Re^-0.217, independent of the gas properties but μ;
 /// Re's power is built from logarithms (no powf in the integration loop); `ln_temperature` is
 /// the cylinder's, taken once per step for the wall heat transfer too.
-#[inline]
+#[inline(always)]
 pub fn outlet_temperature(temperature: f64, ln_temperature: f64, mass_flow: f64) -> f64 {
     if mass_flow <= 0.0 || temperature <= PORT_WALL_TEMPERATURE {
         return temperature;
     }
     let per_port = mass_flow / PORTS;
     let ln_viscosity = VISCOSITY_COEFFICIENT.ln() + VISCOSITY_EXPONENT * ln_temperature;
-    let ln_reynolds = ((4.0 / (std::f64::consts::PI * PORT_DIAMETER)) * per_port).ln() - ln_viscosity;
+    let ln_reynolds = ln((4.0 / (std::f64::consts::PI * PORT_DIAMETER)) * per_port) - ln_viscosity;
     // turbulent correlation: not below the laminar-turbulent transition
     let ln_reynolds = ln_reynolds.max(2300f64.ln());
-    let transfer_units = 0.0483 * 4.0 * PORT_LENGTH / (PRANDTL * PORT_DIAMETER) * (REYNOLDS_EXPONENT * ln_reynolds).exp();
-    PORT_WALL_TEMPERATURE + (temperature - PORT_WALL_TEMPERATURE) * (-transfer_units).exp()
+    let transfer_units = 0.0483 * 4.0 * PORT_LENGTH / (PRANDTL * PORT_DIAMETER) * exp(REYNOLDS_EXPONENT * ln_reynolds);
+    PORT_WALL_TEMPERATURE + (temperature - PORT_WALL_TEMPERATURE) * exp(-transfer_units)
 }
 
 /// Heat given to the port walls by `mass` kg of gas cooling from `inlet` to `outlet` K, J.

@@ -3,6 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::elementary::{exp, ln};
 use crate::gas;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
@@ -123,14 +124,14 @@ pub struct FlowSide {
 impl FlowSide {
     /// A side whose state stays fixed over many flows (a plenum over one step).
     pub fn plenum(pressure: f64, temperature: f64, gamma: f64) -> Self {
-        FlowSide { pressure, ln_pressure: pressure.ln(), temperature, gamma, ln_critical_base: critical_base_ln(gamma) }
+        FlowSide { pressure, ln_pressure: ln(pressure), temperature, gamma, ln_critical_base: critical_base_ln(gamma) }
     }
 }
 
 /// ln(2/(γ+1)), the base of the critical pressure ratio (2/(γ+1))^(γ/(γ−1)).
 #[inline]
 fn critical_base_ln(gamma: f64) -> f64 {
-    (2.0 / (gamma + 1.0)).ln()
+    ln(2.0 / (gamma + 1.0))
 }
 
 /// Isentropic flow through an orifice of effective area `area`, kg/s, positive from the
@@ -139,7 +140,7 @@ fn critical_base_ln(gamma: f64) -> f64 {
 #[inline]
 pub fn orifice_flow(area: f64, p_up: f64, t_up: f64, p_down: f64, gamma: f64) -> f64 {
     let ratio = (p_down / p_up).clamp(0.0, 1.0);
-    orifice_flow_of_ratio(area, p_up, t_up, ratio, ratio.ln(), gamma, f64::NAN)
+    orifice_flow_of_ratio(area, p_up, t_up, ratio, ln(ratio), gamma, f64::NAN)
 }
 
 /// Every γ above `SUBCRITICAL_GAMMA` has its critical pressure ratio below
@@ -151,7 +152,7 @@ const SUBCRITICAL_RATIO: f64 = 0.59;
 /// The same from the pressure ratio, its logarithm and ln(2/(γ+1)) where known (NaN: taken
 /// here if needed); the powers of the ratio are built from logarithms (powf is the costliest
 /// call in the plant: performance-notes.md).
-#[inline]
+#[inline(always)]
 fn orifice_flow_of_ratio(area: f64, p_up: f64, t_up: f64, ratio: f64, ln_ratio: f64, gamma: f64, ln_critical_base: f64) -> f64 {
     let g = if ratio > 0.995 {
         // Ψ(r) → 0 like sqrt(1 − r); blend linearly to zero over the last half percent
@@ -164,7 +165,7 @@ fn orifice_flow_of_ratio(area: f64, p_up: f64, t_up: f64, ratio: f64, ln_ratio: 
         // critical ratio (2/(γ+1))^(γ/(γ−1)), compared in logarithms
         let ln_critical = gamma / (gamma - 1.0) * ln_critical_base;
         if ratio <= 0.0 || ln_ratio <= ln_critical {
-            (gamma * ((gamma + 1.0) / (gamma - 1.0) * ln_critical_base).exp()).sqrt()
+            (gamma * exp((gamma + 1.0) / (gamma - 1.0) * ln_critical_base)).sqrt()
         } else {
             psi(ratio, ln_ratio, gamma)
         }
@@ -173,9 +174,9 @@ fn orifice_flow_of_ratio(area: f64, p_up: f64, t_up: f64, ratio: f64, ln_ratio: 
 }
 
 /// Ψ = sqrt(2γ/(γ−1) (r^(2/γ) − r^((γ+1)/γ))), with r^(1/γ) from ln r and one exp.
-#[inline]
+#[inline(always)]
 fn psi(ratio: f64, ln_ratio: f64, gamma: f64) -> f64 {
-    let root = (ln_ratio / gamma).exp();
+    let root = exp(ln_ratio / gamma);
     (2.0 * gamma / (gamma - 1.0) * (root * root - ratio * root)).max(0.0).sqrt()
 }
 

@@ -3,6 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::elementary::{exp, ln};
 use crate::geometry::{Kinematics, DISPLACEMENT};
 
 /// Wall temperatures of head, piston and liner at rated load, K (typical for a high-speed diesel).
@@ -54,7 +55,7 @@ pub struct ClosingState {
 
 impl ClosingState {
     pub fn new(pressure: f64, temperature: f64, volume: f64) -> Self {
-        ClosingState { pressure, temperature, volume, ln_volume: volume.ln() }
+        ClosingState { pressure, temperature, volume, ln_volume: ln(volume) }
     }
 }
 
@@ -63,31 +64,31 @@ impl ClosingState {
 /// step (`gas_exchange_velocity_ln`) and the cylinder's ln p serves its valve flows too.
 #[inline]
 pub fn gas_exchange_velocity_ln(mean_piston_speed: f64) -> f64 {
-    (1e-3 * (C1_GAS_EXCHANGE * mean_piston_speed).max(0.1)).ln()
+    ln(1e-3 * (C1_GAS_EXCHANGE * mean_piston_speed).max(0.1))
 }
 
 /// ln(p[kPa]·w) with the valves shut: compression velocity, plus from the start of combustion
 /// Woschni's combustion term on the pressure above the motored one (`ln_volume`, the log of
 /// the cylinder volume, is only read then; the combustion model shares it).
-#[inline]
+#[inline(always)]
 pub fn closed_pressure_velocity_ln(pressure: f64, ln_volume: f64, mean_piston_speed: f64, combustion_started: bool, closing: &ClosingState) -> f64 {
     let mut w = C1_CLOSED * mean_piston_speed;
     if combustion_started {
         // motored pressure: polytropic compression/expansion from inlet closing
-        let motored = closing.pressure * (1.35 * (closing.ln_volume - ln_volume)).exp();
+        let motored = closing.pressure * exp(1.35 * (closing.ln_volume - ln_volume));
         let combustion = C2_COMBUSTION * DISPLACEMENT * closing.temperature / (closing.pressure * closing.volume)
             * (pressure - motored).max(0.0);
         w += combustion;
     }
-    (pressure * 1e-3 * w.max(0.1)).ln()
+    ln(pressure * 1e-3 * w.max(0.1))
 }
 
 /// Heat flow from gas to walls, W: equation 1 summed over head, piston and liner, with the
 /// walls at the temperatures of `heat_load` (`wall_temperatures`) and the Woschni coefficient
 /// (p w)^0.8 T^-0.53 from the logarithms (one exp; powf is the costliest call here).
-#[inline]
+#[inline(always)]
 pub fn wall_heat_flow(ln_pressure_velocity: f64, temperature: f64, ln_temperature: f64, geometry: &Kinematics, heat_load: f64) -> f64 {
-    let alpha = WOSCHNI_MULTIPLIER * 3.26 * BORE_FACTOR * (0.8 * ln_pressure_velocity - 0.53 * ln_temperature).exp();
+    let alpha = WOSCHNI_MULTIPLIER * 3.26 * BORE_FACTOR * exp(0.8 * ln_pressure_velocity - 0.53 * ln_temperature);
     let [head, piston, liner] = wall_temperatures(heat_load);
     alpha * (geometry.area_head * (temperature - head) + geometry.area_piston * (temperature - piston) + geometry.area_liner * (temperature - liner))
 }

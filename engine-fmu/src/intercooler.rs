@@ -2,6 +2,8 @@
 //! gains. Equation 5's exponential form is the counter-flow heat-exchanger relation; it is
 //! solved here in its effectiveness–NTU form, and equation 6 gives the coolant outlet.
 
+use crate::elementary::exp;
+
 /// Heat-transfer conductance C_sw, W/K, and coolant flow, kg/s, and its specific heat.
 pub const CONDUCTANCE: f64 = 16_000.0;
 pub const COOLANT_FLOW: f64 = 6.0;
@@ -16,7 +18,7 @@ pub fn cool(air_in: f64, air_flow: f64, coolant_in: f64) -> (f64, f64) {
     let (c_min, c_max) = if air < coolant { (air, coolant) } else { (coolant, air) };
     let ratio = c_min / c_max;
     let ntu = CONDUCTANCE / c_min;
-    let e = (-ntu * (1.0 - ratio)).exp();
+    let e = exp(-ntu * (1.0 - ratio));
     let effectiveness = if (1.0 - ratio).abs() < 1e-9 { ntu / (1.0 + ntu) } else { (1.0 - e) / (1.0 - ratio * e) };
     let heat = effectiveness * c_min * (air_in - coolant_in);
     let air_out = air_in - heat / air;

@@ -3,6 +3,7 @@
 //!
 //! The model struct holds the plant state; the FMI 2.0 layer around it comes from `fmi-export`.
 
+pub mod elementary;
 pub mod geometry;
 pub mod gas;
 pub mod heat_transfer;

@@ -8,6 +8,7 @@ use signals::cylinders::{CYLINDERS, FIRING_POSITION};
 use crate::combustion::{self, CombustionState, LOWER_HEATING_VALUE, STOICHIOMETRIC_AIR_FUEL};
 use crate::crankshaft;
 use crate::cyclic_variation::MarsagliaPolar;
+use crate::elementary::{self, ln};
 use crate::fuel_system::{self, Rail};
 use crate::gas::{self, GAS_CONSTANT};
 use crate::exhaust_port;
@@ -284,8 +285,32 @@ impl Plant {
         (MAX_STEP_ANGLE / self.speed.max(1e-9)).min(MAX_STEP_TIME)
     }
 
-    /// Advances the whole engine by `dt` seconds (one explicit Euler step).
+    /// Advances the whole engine by `dt` seconds (one explicit Euler step): through the copy
+    /// of the step built for FMA where the host has it (the inlined `ln`/`exp` kernels need
+    /// it, `elementary`), through the portable copy with the standard library's otherwise.
     pub fn advance(&mut self, dt: f64, c: &Commands) {
+        #[cfg(target_arch = "x86_64")]
+        if elementary::fused_multiply_add() {
+            // SAFETY: the host has FMA (and so AVX), checked just above
+            return unsafe { self.advance_fused(dt, c) };
+        }
+        self.advance_portable(dt, c);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "fma")]
+    pub(crate) fn advance_fused(&mut self, dt: f64, c: &Commands) {
+        self.advance_inline(dt, c);
+    }
+
+    #[inline(never)]
+    pub(crate) fn advance_portable(&mut self, dt: f64, c: &Commands) {
+        self.advance_inline(dt, c);
+    }
+
+    /// The step itself, inlined into both copies.
+    #[inline(always)]
+    fn advance_inline(&mut self, dt: f64, c: &Commands) {
         let omega = self.speed;
         let mean_piston_speed = crankshaft::mean_piston_speed(omega);
         let p_receiver = self.receiver.pressure();
@@ -362,7 +387,7 @@ impl Plant {
 
             if !closed {
                 // the valve flows and Woschni's gas-exchange term share the cylinder's ln p
-                gas_now.ln_pressure = p.ln();
+                gas_now.ln_pressure = ln(p);
             }
             let change = self.in_cylinder(k, dt, self.crank_angle, &g, &gas_now, &step, closed, c);
             injected_total += change.injected;
@@ -498,12 +523,12 @@ impl Plant {
     }
 
     /// Cylinder k's charge at volume `volume` (ln p left to the open-valve steps that use it).
-    #[inline]
+    #[inline(always)]
     fn gas_state(&self, k: usize, volume: f64) -> CylinderGas {
         let m = self.mass[k];
         let x = (self.burned[k] / m).clamp(0.0, 1.0);
         let t = gas::temperature(self.energy[k] / m, x);
-        CylinderGas { pressure: m * GAS_CONSTANT * t / volume, temperature: t, burned_fraction: x, ln_temperature: t.ln(), ln_pressure: f64::NAN }
+        CylinderGas { pressure: m * GAS_CONSTANT * t / volume, temperature: t, burned_fraction: x, ln_temperature: ln(t), ln_pressure: f64::NAN }
     }
 
     /// Adds a change of mass, internal energy and burned mass to cylinder k.
@@ -558,7 +583,7 @@ impl Plant {
         }
         // ln V for the diffusion rate and the motored pressure, the two users after ignition
         let combustion_state = &self.combustion[k];
-        let ln_volume = if combustion_state.ignited && (closed || combustion_state.diffusion_fuel > 0.0 || injected > 0.0) { g.volume.ln() } else { f64::NAN };
+        let ln_volume = if combustion_state.ignited && (closed || combustion_state.diffusion_fuel > 0.0 || injected > 0.0) { ln(g.volume) } else { f64::NAN };
         let fuel_burned = combustion::burn(
             &mut self.combustion[k],
             &combustion::CALIBRATION,
@@ -575,7 +600,7 @@ impl Plant {
         let ln_pressure_velocity = if closed {
             let ignited = self.combustion[k].ignited;
             // ignition in this very step: ln V was not needed before
-            let ln_volume = if ignited && ln_volume.is_nan() { g.volume.ln() } else { ln_volume };
+            let ln_volume = if ignited && ln_volume.is_nan() { ln(g.volume) } else { ln_volume };
             heat_transfer::closed_pressure_velocity_ln(p, ln_volume, mean_piston_speed.max(1.0), ignited, &self.closing[k])
         } else {
             gas.ln_pressure + step.gas_exchange_velocity_ln
@@ -665,4 +690,50 @@ impl Plant {
 #[inline]
 fn timing_angle(crank_angle: f64, k: usize) -> f64 {
     geometry::wrap_cycle(crank_angle - firing_phase(k) + 2.0 * PI) - 2.0 * PI
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The FMA copy of the step is the portable copy's arithmetic, built with fused
+    /// multiply-adds available to the `ln`/`exp` kernels only (Rust never fuses on its own):
+    /// two warm plants at a fired point, one stepped by each copy, stay the same to the bit.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn the_fma_copy_of_the_step_computes_what_the_portable_copy_does() {
+        if !elementary::fused_multiply_add() {
+            eprintln!("this host has no FMA: only the portable copy runs here");
+            return;
+        }
+        let deg = PI / 180.0;
+        let c = Commands {
+            soi: [[20.0 * deg; CYLINDERS], [6.0 * deg; CYLINDERS], [-20.0 * deg; CYLINDERS]],
+            duration: [[0.25e-3; CYLINDERS], [2.5e-3; CYLINDERS], [0.0; CYLINDERS]],
+            starter_on: false,
+            rail_pump_command: 0.55,
+            load_torque: 15_000.0,
+            ambient_temperature: 298.15,
+            coolant_temperature: 308.15,
+            injector_deviation: [0.0; CYLINDERS],
+            tdc_offset: [0.0; CYLINDERS],
+            thermocouple_fault: [0; CYLINDERS],
+            cyclic_variation: 0.02,
+        };
+        let build = Build { rod_ratio: 0.25, inertia: 72.0 };
+        let mut fused = Plant::new(build, RATED_SPEED, 298.15, 1);
+        let mut portable = fused.clone();
+        // 0.4 s: five cycles of every cylinder, fired, with cycle-to-cycle variation
+        for _ in 0..4000 {
+            let dt = fused.step_size();
+            // SAFETY: the host has FMA, checked above
+            unsafe { fused.advance_fused(dt, &c) };
+            portable.advance_portable(dt, &c);
+            assert_eq!(fused.pressure, portable.pressure);
+        }
+        assert_eq!(fused.speed, portable.speed);
+        assert_eq!(fused.results.imep, portable.results.imep);
+        assert_eq!(fused.receiver.pressure(), portable.receiver.pressure());
+        assert!(fused.results.imep.iter().all(|&imep| imep > 10e5), "fired: {:?}", fused.results.imep);
+    }
 }

@@ -4,6 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::elementary::{exp, ln};
+
 /// Compressor: tip diameter, m; head coefficient at zero flow; flow coefficient at zero head
 /// (choke); peak isentropic efficiency and the flow coefficient where it peaks.
 const COMPRESSOR_DIAMETER: f64 = 0.30;
@@ -51,7 +53,7 @@ pub fn compressor(speed: f64, inlet_pressure: f64, inlet_temperature: f64, outle
     let tip_speed = (speed * COMPRESSOR_DIAMETER / 2.0).max(1.0);
     let ratio = (outlet_pressure / inlet_pressure).max(1.0);
     // the isentropic temperature ratio r^((κ−1)/κ) from one ln and one exp (cheaper than powf)
-    let head = CP_AIR * inlet_temperature * (((KAPPA_AIR - 1.0) / KAPPA_AIR * ratio.ln()).exp() - 1.0);
+    let head = CP_AIR * inlet_temperature * (exp((KAPPA_AIR - 1.0) / KAPPA_AIR * ln(ratio)) - 1.0);
     let psi = head / (tip_speed * tip_speed);
     let phi = if psi >= HEAD_AT_ZERO_FLOW { 0.0 } else { CHOKE_FLOW * (1.0 - psi / HEAD_AT_ZERO_FLOW).sqrt() };
     let density = inlet_pressure / (287.0 * inlet_temperature);
@@ -72,7 +74,7 @@ pub fn compressor(speed: f64, inlet_pressure: f64, inlet_temperature: f64, outle
 /// Turbine power, W, for a gas flow through it at inlet state and outlet pressure.
 pub fn turbine_power(speed: f64, mass_flow: f64, inlet_pressure: f64, inlet_temperature: f64, outlet_pressure: f64) -> f64 {
     let ratio = (outlet_pressure / inlet_pressure).min(1.0);
-    let drop = CP_EXHAUST * inlet_temperature * (1.0 - ((KAPPA_EXHAUST - 1.0) / KAPPA_EXHAUST * ratio.ln()).exp());
+    let drop = CP_EXHAUST * inlet_temperature * (1.0 - exp((KAPPA_EXHAUST - 1.0) / KAPPA_EXHAUST * ln(ratio)));
     if drop <= 0.0 {
         return 0.0;
     }
