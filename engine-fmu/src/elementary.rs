@@ -30,10 +30,21 @@ const LN_OFFSET: u64 = 0x3fe6_0000_0000_0000;
 const SMALLEST_NORMAL_BITS: u64 = 0x0010_0000_0000_0000;
 const INFINITY_BITS: u64 = 0x7ff0_0000_0000_0000;
 
+#[cfg(test)]
+thread_local! {
+    /// Unit tests only: run this thread as a host without FMA does (the standard library's
+    /// `ln`/`exp`, the plant's portable copy of its step).
+    pub(crate) static AS_WITHOUT_FMA: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
 /// Whether this host multiplies and adds with one rounding in hardware (x86-64: detected once
 /// and cached by the standard library; aarch64: always).
 #[inline(always)]
 pub fn fused_multiply_add() -> bool {
+    #[cfg(test)]
+    if AS_WITHOUT_FMA.with(|flag| flag.get()) {
+        return false;
+    }
     #[cfg(target_arch = "x86_64")]
     {
         std::arch::is_x86_feature_detected!("fma")
@@ -57,7 +68,9 @@ pub fn ln(x: f64) -> f64 {
         return unsafe { ln_fma(x) };
     }
     #[cfg(target_arch = "aarch64")]
-    return ln_kernel(x);
+    if fused_multiply_add() {
+        return ln_kernel(x);
+    }
     #[allow(unreachable_code)]
     x.ln()
 }
@@ -71,7 +84,9 @@ pub fn exp(x: f64) -> f64 {
         return unsafe { exp_fma(x) };
     }
     #[cfg(target_arch = "aarch64")]
-    return exp_kernel(x);
+    if fused_multiply_add() {
+        return exp_kernel(x);
+    }
     #[allow(unreachable_code)]
     x.exp()
 }

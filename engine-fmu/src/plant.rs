@@ -696,18 +696,9 @@ fn timing_angle(crank_angle: f64, k: usize) -> f64 {
 mod tests {
     use super::*;
 
-    /// The FMA copy of the step is the portable copy's arithmetic, built with fused
-    /// multiply-adds available to the `ln`/`exp` kernels only (Rust never fuses on its own):
-    /// two warm plants at a fired point, one stepped by each copy, stay the same to the bit.
-    #[test]
-    #[cfg(target_arch = "x86_64")]
-    fn the_fma_copy_of_the_step_computes_what_the_portable_copy_does() {
-        if !elementary::fused_multiply_add() {
-            eprintln!("this host has no FMA: only the portable copy runs here");
-            return;
-        }
+    fn fired_commands() -> Commands {
         let deg = PI / 180.0;
-        let c = Commands {
+        Commands {
             soi: [[20.0 * deg; CYLINDERS], [6.0 * deg; CYLINDERS], [-20.0 * deg; CYLINDERS]],
             duration: [[0.25e-3; CYLINDERS], [2.5e-3; CYLINDERS], [0.0; CYLINDERS]],
             starter_on: false,
@@ -719,12 +710,30 @@ mod tests {
             tdc_offset: [0.0; CYLINDERS],
             thermocouple_fault: [0; CYLINDERS],
             cyclic_variation: 0.02,
-        };
-        let build = Build { rod_ratio: 0.25, inertia: 72.0 };
-        let mut fused = Plant::new(build, RATED_SPEED, 298.15, 1);
+        }
+    }
+
+    fn warm_plant() -> Plant {
+        Plant::new(Build { rod_ratio: 0.25, inertia: 72.0 }, RATED_SPEED, 298.15, 1)
+    }
+
+    /// 0.4 s: five cycles of every cylinder, fired, with cycle-to-cycle variation.
+    const STEPS: usize = 4000;
+
+    /// The FMA copy of the step is the portable copy's arithmetic, built with fused
+    /// multiply-adds available to the `ln`/`exp` kernels only (Rust never fuses on its own):
+    /// two warm plants at a fired point, one stepped by each copy, stay the same to the bit.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn the_fma_copy_of_the_step_computes_what_the_portable_copy_does() {
+        if !elementary::fused_multiply_add() {
+            eprintln!("this host has no FMA: only the portable copy runs here");
+            return;
+        }
+        let c = fired_commands();
+        let mut fused = warm_plant();
         let mut portable = fused.clone();
-        // 0.4 s: five cycles of every cylinder, fired, with cycle-to-cycle variation
-        for _ in 0..4000 {
+        for _ in 0..STEPS {
             let dt = fused.step_size();
             // SAFETY: the host has FMA, checked above
             unsafe { fused.advance_fused(dt, &c) };
@@ -735,5 +744,29 @@ mod tests {
         assert_eq!(fused.results.imep, portable.results.imep);
         assert_eq!(fused.receiver.pressure(), portable.receiver.pressure());
         assert!(fused.results.imep.iter().all(|&imep| imep > 10e5), "fired: {:?}", fused.results.imep);
+    }
+
+    /// A host without FMA (the standard library's `ln`/`exp`) runs the same engine: the
+    /// kernels' ulp-sized differences stay rounding-sized through five fired cycles.
+    #[test]
+    fn a_host_without_fma_runs_the_same_engine_to_rounding() {
+        let c = fired_commands();
+        let mut here = warm_plant();
+        let mut without = here.clone();
+        elementary::AS_WITHOUT_FMA.with(|flag| flag.set(true));
+        for _ in 0..STEPS {
+            without.advance(without.step_size(), &c);
+        }
+        elementary::AS_WITHOUT_FMA.with(|flag| flag.set(false));
+        for _ in 0..STEPS {
+            here.advance(here.step_size(), &c);
+        }
+        let relative = |a: f64, b: f64| (a / b - 1.0).abs();
+        let worst_pressure = (0..CYLINDERS).map(|k| relative(here.pressure[k], without.pressure[k])).fold(0.0, f64::max);
+        let worst_imep = (0..CYLINDERS).map(|k| relative(here.results.imep[k], without.results.imep[k])).fold(0.0, f64::max);
+        println!("pressure {worst_pressure:e}, imep {worst_imep:e}, speed {:e}", relative(here.speed, without.speed));
+        assert!(worst_pressure < 1e-11 && worst_imep < 1e-11, "pressure {worst_pressure:e}, imep {worst_imep:e}");
+        assert!(relative(here.speed, without.speed) < 1e-12);
+        assert!(here.results.imep.iter().all(|&imep| imep > 10e5), "fired: {:?}", here.results.imep);
     }
 }
