@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{4694fe6f-34af-bdb8-2291-8bb803f1bcbb}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{689a5941-1fa3-917c-9782-06eb93a4b54d}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -958,6 +958,9 @@
     </ScalarVariable>
     <ScalarVariable name="pressure_dead_band" valueReference="299" description="Relative IMEP deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.0002"/>
+    </ScalarVariable>
+    <ScalarVariable name="task_period" valueReference="300" description="Period of the controller&apos;s base task, as an engine-control unit&apos;s 1 ms task: governor, injection map, rail control, exhaust-temperature analysis, misfire handling and compensation run at the first communication point at or after each period (at every point when the communication step is longer), while crank speed and angle are sampled at every communication point. 0: the task runs at every communication point" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="0.0" max="0.1" start="0.001"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,10 +1,12 @@
 //! The controller as the FMI runtime sees it: reads the engine's outputs, the operator inputs and
 //! the parameters, runs the functions of the paper's Figure 12 and writes the engine commands.
 //!
-//! Every step: governor, base map and rail control (all strategies), the instantaneous-speed
-//! analysis (`speed_cv`); with `strategy` 1 or 2 the exhaust-temperature analysis, sensor
-//! checks and misfire shielding; with 1 the exhaust-temperature compensation, with 2 the
-//! cylinder-pressure loop. The controller sees only the engine's outputs.
+//! At every communication point the crank speed and angle are sampled for the
+//! instantaneous-speed analysis (`speed_cv`). Once per `task_period`, as an engine-control
+//! unit's base task: governor, base map and rail control (all strategies); with `strategy` 1
+//! or 2 the exhaust-temperature analysis, sensor checks and misfire shielding; with 1 the
+//! exhaust-temperature compensation, with 2 the cylinder-pressure loop. Between tasks the
+//! commands hold. The controller sees only the engine's outputs.
 
 use fmi_export::{Logger, Model, Status};
 use serde::{Deserialize, Serialize};
@@ -36,7 +38,13 @@ pub struct ControllerModel {
     running_since: f64,
     /// speed non-uniformity has left its band once: compensation may run
     compensation_started: bool,
+    /// time of the base task's last run
+    last_task: f64,
 }
+
+/// Slack of the task's due test, s: communication points are start + n·h, so the time since
+/// the last task can fall short of a whole number of steps by rounding.
+const TASK_TIME_TOLERANCE: f64 = 1e-9;
 
 impl Default for ControllerModel {
     fn default() -> Self {
@@ -51,6 +59,7 @@ impl Default for ControllerModel {
             imep: ImepMeter::default(),
             running_since: f64::NAN,
             compensation_started: false,
+            last_task: f64::NAN,
         }
     }
 }
@@ -167,6 +176,23 @@ impl ControllerModel {
 }
 
 impl ControllerModel {
+    /// The instantaneous-speed analysis' sample, at every communication point (an ECU's crank
+    /// interrupt, not its task): window edges are interpolated between samples, so they must be
+    /// close. Shielded cylinders stay out of the CV.
+    fn sample_speed(&mut self, v: &Values, time: f64) {
+        let p = ports();
+        let q = &p.parameters;
+        let excluded = if v.integer(p.strategy) >= 1 { self.misfire.misfiring } else { [false; CYLINDERS] };
+        self.speed.sample(
+            time,
+            v.real(p.crank_angle),
+            v.real(p.crank_speed),
+            v.real(q.acceleration_window_offset),
+            v.real(q.acceleration_window_length),
+            &excluded,
+        );
+    }
+
     /// Each cylinder's mean window acceleration since the last call (for experiments in-process).
     pub fn take_acceleration_means(&mut self) -> [Option<f64>; CYLINDERS] {
         self.speed.take_means()
@@ -185,15 +211,6 @@ impl ControllerModel {
             self.running_since = time;
         }
         let monitoring = strategy >= 1;
-        let excluded_from_speed = if monitoring { self.misfire.misfiring } else { [false; CYLINDERS] };
-        self.speed.sample(
-            time,
-            v.real(p.crank_angle),
-            v.real(p.crank_speed),
-            v.real(q.acceleration_window_offset),
-            v.real(q.acceleration_window_length),
-            &excluded_from_speed,
-        );
         let readings: [f64; CYLINDERS] = std::array::from_fn(|k| v.reals(p.exhaust_temperature_sensor)[k]);
         let valid = running && time - self.running_since >= v.real(q.exhaust_valid_delay);
         if monitoring && valid {
@@ -319,14 +336,24 @@ impl Model for ControllerModel {
     fn initialize(&mut self, values: &mut Values, start_time: f64, log: &Logger) -> Result<Status, String> {
         check_tables(values, ports())?;
         *self = ControllerModel::default();
+        self.sample_speed(values, start_time);
         // commands for the state at the start, so the engine's first step already gets them
         self.control(values, start_time, 0.0, log);
+        self.last_task = start_time;
         Ok(Status::Ok)
     }
 
     fn do_step(&mut self, values: &mut Values, time: f64, step: f64, log: &Logger) -> Result<Status, String> {
         check_tables(values, ports())?;
-        self.control(values, time + step, step, log);
+        let now = time + step;
+        self.sample_speed(values, now);
+        // the base task runs at the first point at or after a period since its last run, over
+        // the time since then
+        let since_last = now - self.last_task;
+        if since_last >= values.real(ports().task_period) - TASK_TIME_TOLERANCE {
+            self.control(values, now, since_last, log);
+            self.last_task = now;
+        }
         Ok(Status::Ok)
     }
 }

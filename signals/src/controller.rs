@@ -53,6 +53,13 @@ pub const CONNECTING_ROD_RATIO: Signal = Signal::real(
     "Crank radius over connecting-rod length, for IMEP from cylinder pressure",
 )
 .range(0.15, 0.4);
+pub const TASK_PERIOD: Signal = Signal::real(
+    "task_period",
+    SECOND,
+    1e-3,
+    "Period of the controller's base task, as an engine-control unit's 1 ms task: governor, injection map, rail control, exhaust-temperature analysis, misfire handling and compensation run at the first communication point at or after each period (at every point when the communication step is longer), while crank speed and angle are sampled at every communication point. 0: the task runs at every communication point",
+)
+.range(0.0, 0.1);
 
 /// Engine inputs that come from the rest of the system, not from the engine-control unit.
 const NOT_COMMANDED: [&str; 3] = ["load_torque", "ambient_temperature", "coolant_temperature"];
@@ -101,6 +108,7 @@ pub struct ControllerPorts {
     pub stroke: Port,
     pub connecting_rod_ratio: Port,
     pub parameters: ParameterPorts,
+    pub task_period: Port,
 }
 
 pub const MODEL_INFO: ModelInfo = ModelInfo {
@@ -166,6 +174,8 @@ fn build() -> (Interface, ControllerPorts) {
         stroke: b.add_fixed(STROKE),
         connecting_rod_ratio: b.add_fixed(CONNECTING_ROD_RATIO),
         parameters: add_parameters(&mut b),
+        // last, so the value references before it stay as they were
+        task_period: b.add_fixed(TASK_PERIOD),
     };
     (b.build(), ports)
 }
