@@ -134,13 +134,36 @@ fn critical_base_ln(gamma: f64) -> f64 {
     ln(2.0 / (gamma + 1.0))
 }
 
+/// A pressure ratio, downstream over upstream, clamped to [0, 1], with its logarithm: taken
+/// once where several flows share it (a bank's turbine and waste gate, and the turbine's
+/// expansion).
+#[derive(Debug, Clone, Copy)]
+pub struct PressureRatio {
+    pub ratio: f64,
+    pub ln_ratio: f64,
+}
+
+impl PressureRatio {
+    #[inline]
+    pub fn new(p_up: f64, p_down: f64) -> Self {
+        let ratio = (p_down / p_up).clamp(0.0, 1.0);
+        PressureRatio { ratio, ln_ratio: ln(ratio) }
+    }
+}
+
 /// Isentropic flow through an orifice of effective area `area`, kg/s, positive from the
 /// upstream side (p_up, T_up) to the downstream pressure p_down; choked below the critical
 /// pressure ratio. Near equal pressures the flow is linearized so explicit steps stay stable.
 #[inline]
 pub fn orifice_flow(area: f64, p_up: f64, t_up: f64, p_down: f64, gamma: f64) -> f64 {
-    let ratio = (p_down / p_up).clamp(0.0, 1.0);
-    orifice_flow_of_ratio(area, p_up, t_up, ratio, ln(ratio), gamma, f64::NAN)
+    let r = PressureRatio::new(p_up, p_down);
+    orifice_flow_of_ratio(area, p_up, t_up, r.ratio, r.ln_ratio, gamma, f64::NAN)
+}
+
+/// The same out of a plenum (its ln(2/(γ+1)) taken once per step) at a ratio already known.
+#[inline]
+pub fn plenum_outflow(area: f64, plenum: &FlowSide, ratio: &PressureRatio) -> f64 {
+    orifice_flow_of_ratio(area, plenum.pressure, plenum.temperature, ratio.ratio, ratio.ln_ratio, plenum.gamma, plenum.ln_critical_base)
 }
 
 /// Every γ above `SUBCRITICAL_GAMMA` has its critical pressure ratio below

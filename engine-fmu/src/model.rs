@@ -43,8 +43,9 @@ pub fn commands(values: &Values, p: &EnginePorts) -> Commands {
     }
 }
 
-/// Writes the plant's sensor outputs and cycle results.
-pub fn write_outputs(plant: &Plant, values: &mut Values, p: &EnginePorts) {
+/// Writes the plant's sensor outputs and, with `cycle_results`, the results of its last
+/// completed cycles (they change only when a cylinder closes a cycle).
+pub fn write_outputs(plant: &Plant, values: &mut Values, p: &EnginePorts, cycle_results: bool) {
     values.reals_mut(p.exhaust_temperature_sensor).copy_from_slice(&plant.thermocouple_reading);
     values.reals_mut(p.cylinder_pressure).copy_from_slice(&plant.pressure);
     values.set_real(p.engine_speed, plant.mean_speed);
@@ -65,6 +66,9 @@ pub fn write_outputs(plant: &Plant, values: &mut Values, p: &EnginePorts) {
     let fuel_per_cycle: f64 = plant.results.fuel_mass.iter().sum();
     values.set_real(p.fuel_mass_flow, if plant.mean_speed > 1.0 { fuel_per_cycle / cycle_time } else { 0.0 });
     values.set_real(p.air_mass_flow, plant.compressor_flow[0] + plant.compressor_flow[1]);
+    if !cycle_results {
+        return;
+    }
     values.reals_mut(p.imep).copy_from_slice(&plant.results.imep);
     values.reals_mut(p.p_max).copy_from_slice(&plant.results.p_max);
     values.reals_mut(p.fuel_mass).copy_from_slice(&plant.results.fuel_mass);
@@ -93,7 +97,7 @@ impl Model for EngineModel {
         let p = ports();
         let build = Build { rod_ratio: values.real(p.connecting_rod_ratio), inertia: values.real(p.engine_inertia) + values.real(p.load_inertia) };
         let plant = Plant::new(build, values.real(p.initial_speed), values.real(p.ambient_temperature), values.integer(p.seed));
-        write_outputs(&plant, values, p);
+        write_outputs(&plant, values, p, true);
         self.plant = Some(plant);
         Ok(Status::Ok)
     }
@@ -102,6 +106,7 @@ impl Model for EngineModel {
         let p = ports();
         let plant = self.plant.as_mut().ok_or("the engine was not initialized")?;
         let commands = commands(values, p);
+        let cycles_before = plant.cycles_closed;
         // sub-steps of at most MAX_STEP_ANGLE at the current speed, ending exactly at t + h
         let mut remaining = step;
         while remaining > 0.0 {
@@ -112,7 +117,7 @@ impl Model for EngineModel {
                 break;
             }
         }
-        write_outputs(plant, values, p);
+        write_outputs(plant, values, p, plant.cycles_closed != cycles_before);
         Ok(Status::Ok)
     }
 
@@ -121,5 +126,40 @@ impl Model for EngineModel {
             Some(plant) if !plant.is_consistent() => Err("the restored engine state is malformed".into()),
             _ => Ok(()),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The cycle results are written only in steps where a cylinder closed a cycle: at every
+    /// step of a fired warm run the FMU's outputs still equal the plant's results.
+    #[test]
+    fn the_cycle_result_outputs_follow_the_plant_at_every_step() {
+        let p = ports();
+        let mut values = EngineModel::interface().start_values();
+        values.set_real(p.initial_speed, crate::plant::RATED_SPEED);
+        values.set_real(p.rail_pump_command, 0.55);
+        values.set_real(p.load_torque, 5000.0);
+        for k in 0..CYLINDERS {
+            values.reals_mut(p.main_duration)[k] = 2.0e-3;
+        }
+        let log = Logger::silent();
+        let mut model = EngineModel::instantiate(&values);
+        model.initialize(&mut values, 0.0, &log).expect("initialize");
+        let mut writes = 0;
+        for n in 0..2000 {
+            let before = model.plant().expect("plant").cycles_closed;
+            model.do_step(&mut values, n as f64 * 1e-4, 1e-4, &log).expect("step");
+            let plant = model.plant().expect("plant");
+            writes += (plant.cycles_closed != before) as usize;
+            assert_eq!(values.reals(p.imep), &plant.results.imep[..], "step {n}");
+            assert_eq!(values.reals(p.p_max), &plant.results.p_max[..], "step {n}");
+            assert_eq!(values.reals(p.exhaust_gas_temperature), &plant.results.exhaust_gas_temperature[..], "step {n}");
+        }
+        // 0.2 s at 1500 r/min: 2.5 cycles of 20 cylinders, one closing every 36 deg (4 ms)
+        assert!((45..=55).contains(&writes), "{writes} steps wrote cycle results");
+        assert!(model.plant().expect("plant").results.imep.iter().all(|&imep| imep > 5e5), "fired");
     }
 }

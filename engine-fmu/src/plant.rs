@@ -117,6 +117,8 @@ pub struct Plant {
     /// start of injection that moves while the crank passes it still fires exactly once)
     pub injection_armed: [[bool; CYLINDERS]; 3],
     pub sums: [CycleSums; CYLINDERS],
+    /// cycles closed by all cylinders so far (the FMU writes the cycle results when it moves)
+    pub cycles_closed: u64,
     /// sums of the last completed cycle, kept for the energy-balance check
     pub last_sums: [CycleSums; CYLINDERS],
     pub results: CycleResults,
@@ -229,6 +231,7 @@ impl Plant {
             lift_phase_offsets: [LiftPhaseOffsets::new(0.0); CYLINDERS],
             injection_armed: [[false; CYLINDERS]; 3],
             sums: [CycleSums::default(); CYLINDERS],
+            cycles_closed: 0,
             last_sums: [CycleSums::default(); CYLINDERS],
             results: CycleResults {
                 imep: [0.0; CYLINDERS],
@@ -454,8 +457,9 @@ impl Plant {
         let mut charge_flow = 0.0;
         let mut compressor_outlet = 0.0;
         let mut compressor_power = [0.0; 2];
+        let duty = turbocharger::CompressorDuty::new(AMBIENT_PRESSURE, ambient, p_receiver);
         for b in 0..2 {
-            let point = turbocharger::compressor(self.turbochargers[b].speed, AMBIENT_PRESSURE, ambient, p_receiver);
+            let point = turbocharger::compressor(self.turbochargers[b].speed, &duty);
             self.compressor_flow[b] = point.mass_flow;
             compressor_power[b] = point.power;
             charge_flow += point.mass_flow;
@@ -473,21 +477,23 @@ impl Plant {
 
         // exhaust path: cylinders → manifolds → turbines
         for b in 0..2 {
-            let (pm, tm, xm, gm, hm) = manifold_state[b];
+            let (pm, tm, xm, _, hm) = manifold_state[b];
             if exhaust_flow[b] != 0.0 {
                 self.manifolds[b].exchange(exhaust_flow[b], exhaust_enthalpy[b] / exhaust_flow[b], exhaust_burned[b] / exhaust_flow[b]);
             }
             // back pressure from the bank's flow (its compressor's air, the last step's value)
             let relative_flow = self.compressor_flow[b] / EXHAUST_SYSTEM_RATED_FLOW;
             let back_pressure = AMBIENT_PRESSURE + EXHAUST_SYSTEM_DROP * relative_flow * relative_flow;
-            let turbine_flow = gas_exchange::orifice_flow(turbocharger::TURBINE_AREA, pm, tm, back_pressure, gm)
+            // turbine, waste gate and the turbine's expansion share the ratio and its log
+            let ratio = gas_exchange::PressureRatio::new(pm, back_pressure);
+            let turbine_flow = gas_exchange::plenum_outflow(turbocharger::TURBINE_AREA, &manifold_sides[b], &ratio)
                 * (pm > back_pressure) as i32 as f64;
             // the waste gate bypasses the turbine once boost exceeds its set point
             let gate = turbocharger::WASTE_GATE_AREA
                 * ((p_receiver - turbocharger::WASTE_GATE_OPENS) / turbocharger::WASTE_GATE_SPAN).clamp(0.0, 1.0);
-            let bypass = if gate > 0.0 { gas_exchange::orifice_flow(gate, pm, tm, back_pressure, gm) } else { 0.0 };
+            let bypass = if gate > 0.0 { gas_exchange::plenum_outflow(gate, &manifold_sides[b], &ratio) } else { 0.0 };
             self.manifolds[b].exchange(-(turbine_flow + bypass) * dt, hm, xm);
-            let turbine_power = turbocharger::turbine_power(self.turbochargers[b].speed, turbine_flow, pm, tm, back_pressure);
+            let turbine_power = turbocharger::turbine_power(self.turbochargers[b].speed, turbine_flow, tm, &ratio);
             self.turbochargers[b].advance(dt, turbine_power, compressor_power[b]);
         }
 
@@ -645,6 +651,7 @@ impl Plant {
 
     /// Closes cylinder k's cycle at inlet closing.
     fn finish_cycle(&mut self, k: usize, p: f64, t: f64, volume: f64, cyclic_variation: f64) {
+        self.cycles_closed += 1;
         let s = self.sums[k];
         self.results.imep[k] = s.work / DISPLACEMENT;
         self.results.p_max[k] = s.p_max;

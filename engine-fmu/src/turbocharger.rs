@@ -5,6 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::elementary::{exp, ln};
+use crate::gas_exchange::PressureRatio;
 
 /// Compressor: tip diameter, m; head coefficient at zero flow; flow coefficient at zero head
 /// (choke); peak isentropic efficiency and the flow coefficient where it peaks.
@@ -47,13 +48,30 @@ pub struct CompressorPoint {
     pub power: f64,
 }
 
-/// Compressor flow, outlet temperature and power for a shaft speed and the outlet pressure the
-/// intake side imposes: head coefficient ψ = ψ0 (1 − (φ/φ_choke)²), solved for φ.
-pub fn compressor(speed: f64, inlet_pressure: f64, inlet_temperature: f64, outlet_pressure: f64) -> CompressorPoint {
+/// What the two banks' compressors share in a step: the inlet state, the outlet pressure the
+/// intake side imposes and the isentropic head between them, J/kg.
+#[derive(Debug, Clone, Copy)]
+pub struct CompressorDuty {
+    inlet_pressure: f64,
+    inlet_temperature: f64,
+    outlet_pressure: f64,
+    head: f64,
+}
+
+impl CompressorDuty {
+    pub fn new(inlet_pressure: f64, inlet_temperature: f64, outlet_pressure: f64) -> Self {
+        let ratio = (outlet_pressure / inlet_pressure).max(1.0);
+        // the isentropic temperature ratio r^((κ−1)/κ) from one ln and one exp (cheaper than powf)
+        let head = CP_AIR * inlet_temperature * (exp((KAPPA_AIR - 1.0) / KAPPA_AIR * ln(ratio)) - 1.0);
+        CompressorDuty { inlet_pressure, inlet_temperature, outlet_pressure, head }
+    }
+}
+
+/// Compressor flow, outlet temperature and power for a shaft speed and the step's duty: head
+/// coefficient ψ = ψ0 (1 − (φ/φ_choke)²), solved for φ.
+pub fn compressor(speed: f64, duty: &CompressorDuty) -> CompressorPoint {
+    let CompressorDuty { inlet_pressure, inlet_temperature, outlet_pressure, head } = *duty;
     let tip_speed = (speed * COMPRESSOR_DIAMETER / 2.0).max(1.0);
-    let ratio = (outlet_pressure / inlet_pressure).max(1.0);
-    // the isentropic temperature ratio r^((κ−1)/κ) from one ln and one exp (cheaper than powf)
-    let head = CP_AIR * inlet_temperature * (exp((KAPPA_AIR - 1.0) / KAPPA_AIR * ln(ratio)) - 1.0);
     let psi = head / (tip_speed * tip_speed);
     let phi = if psi >= HEAD_AT_ZERO_FLOW { 0.0 } else { CHOKE_FLOW * (1.0 - psi / HEAD_AT_ZERO_FLOW).sqrt() };
     let density = inlet_pressure / (287.0 * inlet_temperature);
@@ -71,10 +89,11 @@ pub fn compressor(speed: f64, inlet_pressure: f64, inlet_temperature: f64, outle
     CompressorPoint { mass_flow, outlet_temperature: inlet_temperature + rise, power: map_flow * CP_AIR * rise }
 }
 
-/// Turbine power, W, for a gas flow through it at inlet state and outlet pressure.
-pub fn turbine_power(speed: f64, mass_flow: f64, inlet_pressure: f64, inlet_temperature: f64, outlet_pressure: f64) -> f64 {
-    let ratio = (outlet_pressure / inlet_pressure).min(1.0);
-    let drop = CP_EXHAUST * inlet_temperature * (1.0 - exp((KAPPA_EXHAUST - 1.0) / KAPPA_EXHAUST * ln(ratio)));
+/// Turbine power, W, for a gas flow through it at inlet temperature and the pressure ratio
+/// across it (outlet over inlet; its logarithm shared with the turbine's and the waste gate's
+/// flows).
+pub fn turbine_power(speed: f64, mass_flow: f64, inlet_temperature: f64, ratio: &PressureRatio) -> f64 {
+    let drop = CP_EXHAUST * inlet_temperature * (1.0 - exp((KAPPA_EXHAUST - 1.0) / KAPPA_EXHAUST * ratio.ln_ratio));
     if drop <= 0.0 {
         return 0.0;
     }
@@ -102,18 +121,18 @@ mod tests {
     fn compressor_delivers_rated_boost_near_design_flow() {
         // about 3 kg/s per bank at a pressure ratio of 4.3 near 30 000 r/min
         let speed = 30_000.0 * std::f64::consts::PI / 30.0;
-        let point = compressor(speed, 1.0e5, 298.0, 4.3e5);
+        let point = compressor(speed, &CompressorDuty::new(1.0e5, 298.0, 4.3e5));
         assert!((2.0..4.0).contains(&point.mass_flow), "{:?}", point);
-        assert!(compressor(speed, 1.0e5, 298.0, 3.0e5).mass_flow > point.mass_flow);
+        assert!(compressor(speed, &CompressorDuty::new(1.0e5, 298.0, 3.0e5)).mass_flow > point.mass_flow);
         assert!(point.outlet_temperature > 450.0 && point.outlet_temperature < 520.0, "{:?}", point);
     }
 
     #[test]
     fn a_stopped_compressor_lets_the_engine_draw_air() {
-        let stopped = compressor(0.0, 1.0e5, 298.0, 0.8e5);
+        let stopped = compressor(0.0, &CompressorDuty::new(1.0e5, 298.0, 0.8e5));
         // an orifice of 0.015 m² at a pressure ratio of 0.8: several kg/s, no work on the air
         assert!((2.0..8.0).contains(&stopped.mass_flow), "{:?}", stopped);
         // at equal pressures only the map's floor flow of a 1 m/s tip speed remains
-        assert!(compressor(0.0, 1.0e5, 298.0, 1.0e5).mass_flow < 0.02);
+        assert!(compressor(0.0, &CompressorDuty::new(1.0e5, 298.0, 1.0e5)).mass_flow < 0.02);
     }
 }
