@@ -167,6 +167,20 @@ struct CylinderGas {
     ln_pressure: f64,
 }
 
+/// A cylinder's outflow into its exhaust ports in one step, cooled after the cylinder loop:
+/// the port's `ln`/`exp` wait on the valve flow at the end of each cylinder's chain of
+/// dependent operations, while the outflows of different cylinders are independent, so there
+/// they overlap.
+#[derive(Clone, Copy, Default)]
+struct PortOutflow {
+    cylinder: usize,
+    flow: f64,
+    temperature: f64,
+    ln_temperature: f64,
+    burned_fraction: f64,
+    enthalpy_flow: f64,
+}
+
 /// The in-cylinder changes of one step (before valve flows).
 struct InCylinder {
     mass: f64,
@@ -340,6 +354,11 @@ impl Plant {
         let mut exhaust_flow = [0.0; 2];
         let mut exhaust_enthalpy = [0.0; 2];
         let mut exhaust_burned = [0.0; 2];
+        // each cylinder's enthalpy into its bank's manifold, summed in cylinder order after the
+        // ports are worked out
+        let mut exhaust_enthalpy_of = [0.0; CYLINDERS];
+        let mut outflows = [PortOutflow::default(); CYLINDERS];
+        let mut outflow_count = 0;
         let mut injected_total = 0.0;
         let mut indicated_torque = 0.0;
         let mean_p_max = self.results.p_max.iter().sum::<f64>() / CYLINDERS as f64;
@@ -433,23 +452,39 @@ impl Plant {
                     exhaust_flow[b] += flow;
                     exhaust_burned[b] += flow * x_flow;
                     if flow > 0.0 {
-                        // the gas reaches the manifold (and the thermocouple) after the cooled ports
-                        let port_outlet = exhaust_port::outlet_temperature(t, gas_now.ln_temperature, flow / dt);
-                        let port_heat = exhaust_port::heat_loss(flow, t, port_outlet, x);
-                        exhaust_enthalpy[b] += flow * h_flow - port_heat;
+                        outflows[outflow_count] = PortOutflow {
+                            cylinder: k,
+                            flow,
+                            temperature: t,
+                            ln_temperature: gas_now.ln_temperature,
+                            burned_fraction: x,
+                            enthalpy_flow: flow * h_flow,
+                        };
+                        outflow_count += 1;
                         sums.enthalpy_out += flow * h_flow;
-                        sums.port_heat += port_heat;
                         sums.mass_out += flow;
                         sums.exhaust_mass += flow;
-                        sums.exhaust_mass_temperature += flow * port_outlet;
                     } else {
-                        exhaust_enthalpy[b] += flow * h_flow;
+                        exhaust_enthalpy_of[k] = flow * h_flow;
                         sums.enthalpy_in -= flow * h_flow;
                         sums.mass_in -= flow;
                     }
                 }
             }
             self.apply(k, dm, de, db);
+        }
+
+        // the gas reaches the manifold (and the thermocouple) after the cooled ports
+        for o in &outflows[..outflow_count] {
+            let port_outlet = exhaust_port::outlet_temperature(o.temperature, o.ln_temperature, o.flow / dt);
+            let port_heat = exhaust_port::heat_loss(o.flow, o.temperature, port_outlet, o.burned_fraction);
+            exhaust_enthalpy_of[o.cylinder] = o.enthalpy_flow - port_heat;
+            let sums = &mut self.sums[o.cylinder];
+            sums.port_heat += port_heat;
+            sums.exhaust_mass_temperature += o.flow * port_outlet;
+        }
+        for k in 0..CYLINDERS {
+            exhaust_enthalpy[bank(k)] += exhaust_enthalpy_of[k];
         }
 
         // charge-air path: compressors → intercooler → receiver
