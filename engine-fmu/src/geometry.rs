@@ -12,7 +12,7 @@ pub const CRANK_RADIUS: f64 = STROKE / 2.0;
 const SURFACE_FACTOR_PISTON: f64 = 1.3;
 
 /// Volume, its crank-angle derivative and the piston kinematics of one cylinder.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Kinematics {
     pub volume: f64,
     /// dV/dθ, m³/rad

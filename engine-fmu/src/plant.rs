@@ -377,12 +377,36 @@ impl Plant {
         // the half step's turn, the same for every cylinder: its positions by rotation
         let (half_sin, half_cos) = (omega * 0.5 * dt).sin_cos();
 
+        // every cylinder's position and charge first: the same arithmetic for all 20, which the
+        // compiler runs several cylinders at a time
+        let mut positions = [[0.0; 2]; CYLINDERS];
+        let mut kinematics = [geometry::Kinematics::default(); CYLINDERS];
+        let mut volume = [0.0; CYLINDERS];
         for k in 0..CYLINDERS {
-            let theta = geometry::wrap_cycle(self.crank_angle - self.phase[k]);
             let [phase_sin, phase_cos] = self.phase_sin_cos[k];
             let (sin, cos) = (shaft_sin * phase_cos - shaft_cos * phase_sin, shaft_cos * phase_cos + shaft_sin * phase_sin);
-            let g = geometry::kinematics_of(sin, cos, self.build.rod_ratio);
-            let mut gas_now = self.gas_state(k, g.volume);
+            positions[k] = [sin, cos];
+            kinematics[k] = geometry::kinematics_of(sin, cos, self.build.rod_ratio);
+            volume[k] = kinematics[k].volume;
+        }
+        let mut pressure_of = [0.0; CYLINDERS];
+        let mut temperature_of = [0.0; CYLINDERS];
+        let mut burned_fraction_of = [0.0; CYLINDERS];
+        for k in 0..CYLINDERS {
+            let m = self.mass[k];
+            let x = (self.burned[k] / m).clamp(0.0, 1.0);
+            let t = gas::temperature(self.energy[k] / m, x);
+            pressure_of[k] = m * GAS_CONSTANT * t / volume[k];
+            temperature_of[k] = t;
+            burned_fraction_of[k] = x;
+        }
+
+        for k in 0..CYLINDERS {
+            let theta = geometry::wrap_cycle(self.crank_angle - self.phase[k]);
+            let [sin, cos] = positions[k];
+            let g = kinematics[k];
+            let (pressure, temperature, burned_fraction) = (pressure_of[k], temperature_of[k], burned_fraction_of[k]);
+            let mut gas_now = CylinderGas { pressure, temperature, burned_fraction, ln_temperature: ln(temperature), ln_pressure: f64::NAN };
             let (p, t, x) = (gas_now.pressure, gas_now.temperature, gas_now.burned_fraction);
             self.pressure[k] = p;
 
