@@ -4,6 +4,7 @@
 //! `scripts/bench` measures; prints the engine's speed and sub-steps per step at the end.
 //!
 //! `cargo run --release -p cuc-master --example profile_steps -- [engine|pair] [SECONDS] [idle]`
+//! (`DIST=dir` profiles the FMUs in `dir` instead of `dist/`)
 
 use std::path::PathBuf;
 
@@ -15,7 +16,8 @@ fn main() -> Result<(), String> {
     let pair_mode = args.first().map(String::as_str) == Some("pair");
     let seconds: f64 = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(0.5);
     let point = if args.get(2).map(String::as_str) == Some("idle") { &IDLE } else { &RATED };
-    let dist = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../dist");
+    // DIST: another build's FMUs (comparisons of two builds), default this tree's dist/
+    let dist = std::env::var_os("DIST").map(PathBuf::from).unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../dist"));
     let mut pair = settled(&dist, point, 1e-4)?;
     let steps = (seconds / 1e-4).round() as u64;
     let start = std::time::Instant::now();
