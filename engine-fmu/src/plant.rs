@@ -431,9 +431,24 @@ impl Plant {
                 continue;
             }
 
+            // an open cylinder's valve flows first: the longest chain of its step (ln p, the flow
+            // function's exp, a root), which the in-cylinder work then overlaps
+            let (mut intake, mut exhaust) = (None, None);
             if !closed {
                 // the valve flows and Woschni's gas-exchange term share the cylinder's ln p
                 gas_now.ln_pressure = ln(p);
+                let gamma = gas::gamma(t, x);
+                let [intake_phase, exhaust_phase] = shaft_lift_phases.sines(&self.lift_phase_offsets[k], self.crank_angle < self.phase[k]);
+                let intake_area = gas_exchange::intake_area(theta, intake_phase) * self.charge_factor[k];
+                let cylinder_side =
+                    FlowSide { pressure: p, ln_pressure: gas_now.ln_pressure, temperature: t, gamma, ln_critical_base: f64::NAN };
+                if intake_area > 0.0 {
+                    intake = Some(gas_exchange::signed_flow(intake_area, &receiver_side, &cylinder_side) * dt);
+                }
+                let exhaust_area = gas_exchange::exhaust_area(theta, exhaust_phase);
+                if exhaust_area > 0.0 {
+                    exhaust = Some(gas_exchange::signed_flow(exhaust_area, &cylinder_side, &manifold_sides[bank(k)]) * dt);
+                }
             }
             let change = self.in_cylinder(k, dt, self.crank_angle, &g, &gas_now, &step, closed, c);
             injected_total += change.injected;
@@ -441,14 +456,8 @@ impl Plant {
             let (mut dm, mut de, mut db) = (change.mass, change.energy, change.burned);
             if !closed {
                 let sums = &mut self.sums[k];
-                let gamma = gas::gamma(t, x);
                 let h = gas::enthalpy(t, x);
-                let [intake_phase, exhaust_phase] = shaft_lift_phases.sines(&self.lift_phase_offsets[k], self.crank_angle < self.phase[k]);
-                let intake_area = gas_exchange::intake_area(theta, intake_phase) * self.charge_factor[k];
-                let cylinder_side =
-                    FlowSide { pressure: p, ln_pressure: gas_now.ln_pressure, temperature: t, gamma, ln_critical_base: f64::NAN };
-                if intake_area > 0.0 {
-                    let flow = gas_exchange::signed_flow(intake_area, &receiver_side, &cylinder_side) * dt;
+                if let Some(flow) = intake {
                     let (h_flow, x_flow) = if flow > 0.0 { (h_receiver, x_receiver) } else { (h, x) };
                     dm += flow;
                     de += flow * h_flow;
@@ -464,11 +473,9 @@ impl Plant {
                         sums.mass_out -= flow;
                     }
                 }
-                let exhaust_area = gas_exchange::exhaust_area(theta, exhaust_phase);
-                if exhaust_area > 0.0 {
+                if let Some(flow) = exhaust {
                     let b = bank(k);
                     let (_, _, xm, _, hm) = manifold_state[b];
-                    let flow = gas_exchange::signed_flow(exhaust_area, &cylinder_side, &manifold_sides[b]) * dt;
                     let (h_flow, x_flow) = if flow > 0.0 { (h, x) } else { (hm, xm) };
                     dm -= flow;
                     de -= flow * h_flow;
