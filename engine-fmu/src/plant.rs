@@ -216,6 +216,15 @@ fn firing_phase(cylinder: usize) -> f64 {
     FIRING_PHASE[cylinder]
 }
 
+/// Pressure, temperature and burned fraction of a charge of `mass` kg with internal energy
+/// `energy` J and `burned` kg of burned gas in `volume` m³.
+#[inline(always)]
+fn charge(mass: f64, energy: f64, burned: f64, volume: f64) -> (f64, f64, f64) {
+    let x = (burned / mass).clamp(0.0, 1.0);
+    let t = gas::temperature(energy / mass, x);
+    (mass * GAS_CONSTANT * t / volume, t, x)
+}
+
 fn bank(cylinder: usize) -> usize {
     cylinder / 10
 }
@@ -389,16 +398,12 @@ impl Plant {
             kinematics[k] = geometry::kinematics_of(sin, cos, self.build.rod_ratio);
             volume[k] = kinematics[k].volume;
         }
+        // (the volumes apart, so that this loop reads arrays only)
         let mut pressure_of = [0.0; CYLINDERS];
         let mut temperature_of = [0.0; CYLINDERS];
         let mut burned_fraction_of = [0.0; CYLINDERS];
         for k in 0..CYLINDERS {
-            let m = self.mass[k];
-            let x = (self.burned[k] / m).clamp(0.0, 1.0);
-            let t = gas::temperature(self.energy[k] / m, x);
-            pressure_of[k] = m * GAS_CONSTANT * t / volume[k];
-            temperature_of[k] = t;
-            burned_fraction_of[k] = x;
+            (pressure_of[k], temperature_of[k], burned_fraction_of[k]) = charge(self.mass[k], self.energy[k], self.burned[k], volume[k]);
         }
 
         for k in 0..CYLINDERS {
@@ -597,10 +602,8 @@ impl Plant {
     /// Cylinder k's charge at volume `volume` (ln p left to the open-valve steps that use it).
     #[inline(always)]
     fn gas_state(&self, k: usize, volume: f64) -> CylinderGas {
-        let m = self.mass[k];
-        let x = (self.burned[k] / m).clamp(0.0, 1.0);
-        let t = gas::temperature(self.energy[k] / m, x);
-        CylinderGas { pressure: m * GAS_CONSTANT * t / volume, temperature: t, burned_fraction: x, ln_temperature: ln(t), ln_pressure: f64::NAN }
+        let (pressure, temperature, burned_fraction) = charge(self.mass[k], self.energy[k], self.burned[k], volume);
+        CylinderGas { pressure, temperature, burned_fraction, ln_temperature: ln(temperature), ln_pressure: f64::NAN }
     }
 
     /// Adds a change of mass, internal energy and burned mass to cylinder k.
