@@ -8,6 +8,8 @@ is retried once. A `LocalCluster` by default, any running scheduler when its add
     python -m cuc_cosim.sweep run SPEC.json [--engine FMU] [--controller FMU] [--cuc-master PATH]
                                             [--scheduler tcp://host:8786] [--workers N]
     python -m cuc_cosim.sweep summary RESULTS.csv [--figure out.png]
+    python -m cuc_cosim.sweep table RESULTS.csv [--compact]    (an error-kinds sweep's Markdown)
+    python -m cuc_cosim.sweep check RESULTS.csv                (its flags; exit 1 if any)
 
 A sweep definition (JSON): `name`, `engines` (how many engines), `seed`, `loads` (fractions of
 rated torque), `strategies`, `stop_time`, `step`, `master` ("native" or "fmpy"),
@@ -16,7 +18,9 @@ rated torque), `strategies`, `stop_time`, `step`, `master` ("native" or "fmpy"),
 `thermocouple_fault_probability` (per sensor), `controller_parameters` (overrides), `window`
 (seconds averaged for "after"), `as_built` (false: every other kind of the as-built engine,
 docs/as-built-engine.md, at its ideal value, the flow-spread engines the sweep was made for;
-true: at the FMU's as-built defaults), `output` (the CSV), and where the FMUs and the native
+true: at the FMU's as-built defaults), `kinds` (instead of the injector, TDC, fault and as_built
+fields: the error-kinds benchmark, cuc_cosim.error_kinds: every kind's engines, each kind alone
+and then together), `output` (the CSV), and where the FMUs and the native
 master are: `engine` and `controller` (paths of the FMUs, required; `--engine`/`--controller`
 override) and `cuc_master` (default: $CUC_MASTER, else `cuc-master` on the PATH;
 `--cuc-master` overrides). Relative paths are taken from the working directory; a remote
@@ -33,11 +37,13 @@ import sys
 import tempfile
 import time
 
-from . import locations, masters, metrics
+from . import error_kinds, locations, masters, metrics
 from .engines import FLOW_SPREAD_ONLY
 from .metrics import CYLINDERS
 from .rating import RATED_TORQUE
 
+# the fields of the fleet's engines, which a definition with `kinds` draws its own way
+FLEET_FIELDS = ("injector_spread", "tdc_spread", "thermocouple_fault_probability", "as_built")
 # the paper's bar: residual CV of IMEP of the exhaust-temperature loop at most 0.199 %
 PAPER_BAR = 0.00199
 DEFAULTS = {
@@ -56,6 +62,7 @@ DEFAULTS = {
     "controller_parameters": {},
     "window": 10.0,
     "as_built": False,
+    "kinds": None,
     "output": "out/sweep.csv",
     "engine": None,
     "controller": None,
@@ -77,7 +84,17 @@ def load_spec(path):
     spec.update(given)
     if spec["master"] not in masters.MASTERS:
         raise ValueError("sweep definition: master is native or fmpy")
+    if spec["kinds"] is not None:
+        both = [f for f in FLEET_FIELDS if f in given]
+        if both:
+            raise ValueError(f"sweep definition: {both[0]!r} is not a field of an error-kinds sweep (kinds draws every table)")
+        error_kinds.kinds(spec)
     return spec
+
+
+def columns(spec):
+    """The results CSV's columns."""
+    return error_kinds.COLUMNS if spec["kinds"] is not None else COLUMNS
 
 
 def located(spec):
@@ -109,7 +126,10 @@ def engine(spec, index):
 
 
 def variants(spec):
-    """Every (engine, load, strategy) of the sweep, numbered."""
+    """Every (engine, load, strategy) of the sweep, numbered (an error-kinds sweep: every (kind,
+    engine, load, strategy))."""
+    if spec["kinds"] is not None:
+        return error_kinds.variants(spec)
     out = []
     for e in range(spec["engines"]):
         for load in spec["loads"]:
@@ -118,10 +138,11 @@ def variants(spec):
     return out
 
 
-def scenario(spec, v, values, faults, output):
-    """The scenario of variant `v` for its engine's parameter `values` and sensor `faults`."""
+def scenario(spec, v, values, faults, output, names=None, every=0.05):
+    """The scenario of variant `v` for its engine's parameter `values` and sensor `faults`,
+    recording `names` (default: what a fleet's row needs) every `every` s."""
     events = [{"time": 1.0, "variable": f"thermocouple_fault[{k}]", "value": f} for k, f in zip(CYLINDERS, faults) if f]
-    names = [f"{g}[{k}]" for g in ("imep", "p_max", "T_ex", "fuel_ratio", "cylinder_status") for k in CYLINDERS]
+    names = names or [f"{g}[{k}]" for g in ("imep", "p_max", "T_ex", "fuel_ratio", "cylinder_status") for k in CYLINDERS]
     return {
         "engine": spec["engine"],
         "controller": spec["controller"],
@@ -131,7 +152,7 @@ def scenario(spec, v, values, faults, output):
         "controller_parameters": {"strategy": v["strategy"], **spec["controller_parameters"]},
         "profiles": {"start_request": [[0, 1]], "load_torque": [[0, 0], [4, v["load"] * RATED_TORQUE]]},
         "events": events,
-        "record": {"every": 0.05, "variables": names, "output": str(output)},
+        "record": {"every": every, "variables": names, "output": str(output)},
     }
 
 
@@ -139,6 +160,8 @@ def run_variant(spec, v):
     """Runs one variant and returns its row (parameters and metrics)."""
     started = time.perf_counter()
     spec = located(spec)
+    if spec["kinds"] is not None:
+        return run_kind_variant(spec, v, started)
     values, faults = engine(spec, v["engine"])
     with tempfile.TemporaryDirectory(prefix="cuc-sweep-") as tmp:
         output = pathlib.Path(tmp) / "run.csv"
@@ -178,6 +201,20 @@ def run_variant(spec, v):
     return row
 
 
+def run_kind_variant(spec, v, started):
+    """Runs one variant of an error-kinds sweep and returns its row."""
+    values = error_kinds.engine(spec, v["kind"], v["engine"])
+    with tempfile.TemporaryDirectory(prefix="cuc-sweep-") as tmp:
+        output = pathlib.Path(tmp) / "run.csv"
+        command = masters.command(spec["master"], spec["cuc_master"])
+        s = scenario(spec, v, values, [], output, error_kinds.recorded(), error_kinds.RECORD_EVERY)
+        try:
+            recording = masters.run(s, pathlib.Path(tmp) / "scenario.json", command)
+        except masters.MasterError as e:
+            raise RuntimeError(f"variant {v['variant']} ({v['kind']}): {e}") from None
+    return error_kinds.row(spec, v, values, recording, time.perf_counter() - started)
+
+
 def done_variants(path):
     if not pathlib.Path(path).exists():
         return set()
@@ -190,6 +227,9 @@ def run(spec, scheduler=None, workers=None, progress=sys.stderr):
     from dask.distributed import Client, LocalCluster, as_completed
 
     spec = located(spec)  # before any worker starts: a missing FMU or master fails once, here
+    if spec["kinds"] is not None:
+        for kind in error_kinds.kinds(spec):  # and a kind naming what the engine FMU lacks
+            error_kinds.engine(spec, kind, 0)
     output = pathlib.Path(spec["output"])
     output.parent.mkdir(parents=True, exist_ok=True)
     finished = done_variants(output)
@@ -208,7 +248,7 @@ def run(spec, scheduler=None, workers=None, progress=sys.stderr):
     try:
         futures = client.map(run_variant, [spec] * len(todo), todo, retries=1, pure=False)
         with open(output, "a", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=COLUMNS)
+            writer = csv.DictWriter(f, fieldnames=columns(spec))
             if new_file:
                 writer.writeheader()
             count = 0
@@ -220,7 +260,7 @@ def run(spec, scheduler=None, workers=None, progress=sys.stderr):
                     failures.append(str(e))
                     print(f"\nfailed after a retry: {e}", file=progress)
                     continue
-                writer.writerow({k: row[k] for k in COLUMNS})
+                writer.writerow({k: row[k] for k in columns(spec)})
                 f.flush()
                 count += 1
                 done = len(finished) + count
@@ -241,6 +281,9 @@ def summary(path, figure=None):
     share of engines that meet the paper's bar; optionally a figure. Returns the table rows."""
     with open(path) as f:
         rows = list(csv.DictReader(f))
+    if rows and "kind" in rows[0]:
+        print(error_kinds.markdown(rows), end="")
+        return error_kinds.summarize(rows)[0]
     groups = {}
     for r in rows:
         groups.setdefault((int(r["strategy"]), float(r["load"])), []).append(r)
@@ -304,6 +347,11 @@ def main(argv=None):
     s = sub.add_parser("summary", help="summarize a sweep's results")
     s.add_argument("results")
     s.add_argument("--figure")
+    t = sub.add_parser("table", help="an error-kinds sweep's results as Markdown (docs/benchmark.md)")
+    t.add_argument("results")
+    t.add_argument("--compact", action="store_true", help="only the kind × strategy table (the README's)")
+    c = sub.add_parser("check", help="an error-kinds sweep's flags: loops worse than open loop, false misfire flags (exit 1 if any)")
+    c.add_argument("results")
     args = parser.parse_args(argv)
     try:
         if args.command == "run":
@@ -312,7 +360,16 @@ def main(argv=None):
                 if getattr(args, key):
                     spec[key] = getattr(args, key)
             run(spec, args.scheduler, args.workers)
-            summary(spec["output"], str(pathlib.Path(spec["output"]).with_suffix(".png")))
+            figure = None if spec["kinds"] is not None else str(pathlib.Path(spec["output"]).with_suffix(".png"))
+            summary(spec["output"], figure)
+        elif args.command in ("table", "check"):
+            rows = error_kinds.read(args.results)
+            if not rows or "kind" not in rows[0]:
+                raise ValueError(f"{args.results}: not the results of an error-kinds sweep (no kind column)")
+            if args.command == "check":
+                print(error_kinds.markdown_check(rows))
+                return 1 if any(error_kinds.check(rows)) else 0
+            print(error_kinds.markdown(rows, compact_only=args.compact), end="")
         else:
             summary(args.results, args.figure)
     except (OSError, ValueError, RuntimeError) as e:
