@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{23b3b34e-ded0-859a-f4a7-9545a98490c7}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{9024dfbc-1811-d984-3ee2-586bd8853b63}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -659,64 +659,64 @@
     <ScalarVariable name="fuel_ratio[20]" valueReference="199" description="Fuel compensation ratio of cylinder B10 on the base quantity (1 none, 0 cylinder shut off)" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[1]" valueReference="200" description="Status of cylinder A1: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[1]" valueReference="200" description="Status of cylinder A1: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[2]" valueReference="201" description="Status of cylinder A2: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[2]" valueReference="201" description="Status of cylinder A2: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[3]" valueReference="202" description="Status of cylinder A3: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[3]" valueReference="202" description="Status of cylinder A3: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[4]" valueReference="203" description="Status of cylinder A4: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[4]" valueReference="203" description="Status of cylinder A4: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[5]" valueReference="204" description="Status of cylinder A5: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[5]" valueReference="204" description="Status of cylinder A5: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[6]" valueReference="205" description="Status of cylinder A6: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[6]" valueReference="205" description="Status of cylinder A6: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[7]" valueReference="206" description="Status of cylinder A7: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[7]" valueReference="206" description="Status of cylinder A7: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[8]" valueReference="207" description="Status of cylinder A8: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[8]" valueReference="207" description="Status of cylinder A8: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[9]" valueReference="208" description="Status of cylinder A9: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[9]" valueReference="208" description="Status of cylinder A9: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[10]" valueReference="209" description="Status of cylinder A10: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[10]" valueReference="209" description="Status of cylinder A10: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[11]" valueReference="210" description="Status of cylinder B1: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[11]" valueReference="210" description="Status of cylinder B1: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[12]" valueReference="211" description="Status of cylinder B2: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[12]" valueReference="211" description="Status of cylinder B2: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[13]" valueReference="212" description="Status of cylinder B3: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[13]" valueReference="212" description="Status of cylinder B3: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[14]" valueReference="213" description="Status of cylinder B4: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[14]" valueReference="213" description="Status of cylinder B4: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[15]" valueReference="214" description="Status of cylinder B5: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[15]" valueReference="214" description="Status of cylinder B5: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[16]" valueReference="215" description="Status of cylinder B6: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[16]" valueReference="215" description="Status of cylinder B6: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[17]" valueReference="216" description="Status of cylinder B7: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[17]" valueReference="216" description="Status of cylinder B7: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[18]" valueReference="217" description="Status of cylinder B8: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[18]" valueReference="217" description="Status of cylinder B8: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[19]" valueReference="218" description="Status of cylinder B9: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[19]" valueReference="218" description="Status of cylinder B9: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="cylinder_status[20]" valueReference="219" description="Status of cylinder B10: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)" causality="output" variability="discrete">
+    <ScalarVariable name="cylinder_status[20]" valueReference="219" description="Status of cylinder B10: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder&apos;s work as the crank speed sees it (weighted down)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
     <ScalarVariable name="alarm" valueReference="220" description="More misfiring cylinders than the alarm limit" causality="output" variability="discrete">
@@ -725,7 +725,7 @@
     <ScalarVariable name="shutdown" valueReference="221" description="More misfiring cylinders than the shutdown limit: all injection stopped" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="speed_cv" valueReference="222" description="Coefficient of variation of the per-cylinder crankshaft angular acceleration over the last cycle" causality="output" variability="continuous">
+    <ScalarVariable name="speed_cv" valueReference="222" description="Non-uniformity of the cylinders&apos; work as the crank speed&apos;s half orders 0.5..4.5 see it over the last analysis interval: the coefficient of variation of the work pattern estimated from them, scaled to all 19 patterns (0 while the speed stage has no estimate)" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="strategy" valueReference="223" description="Control strategy: 0 open loop (base map and governor), 1 exhaust temperature and instantaneous speed, 2 cylinder pressure" causality="parameter" variability="tunable">
@@ -869,8 +869,8 @@
     <ScalarVariable name="post_delay" valueReference="269" description="Crank angle from the main&apos;s start of injection to the post&apos;s" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0.0" max="1.5707963267948966" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="injector_nominal_flow" valueReference="270" description="Nominal injector characteristic: needle-open flow at 1000 bar across the nozzle (flow grows with its square root)" causality="parameter" variability="tunable">
-      <Real unit="kg/s" displayUnit="kg/h" min="0.01" max="2.0" start="0.1819"/>
+    <ScalarVariable name="injector_nominal_flow" valueReference="270" description="Nominal injector characteristic, the injector data sheet&apos;s: needle-open flow at 1000 bar across the nozzle (flow grows with its square root)" causality="parameter" variability="tunable">
+      <Real unit="kg/s" displayUnit="kg/h" min="0.01" max="2.0" start="0.18"/>
     </ScalarVariable>
     <ScalarVariable name="injector_dead_time" valueReference="271" description="Nominal energizing time that lifts no needle" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0.0" max="0.001" start="0.0001"/>
@@ -881,86 +881,272 @@
     <ScalarVariable name="rail_integral_time" valueReference="273" description="Rail-pressure loop integral time" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0.001" max="100.0" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="acceleration_window_offset" valueReference="274" description="Start of each cylinder&apos;s angular-acceleration window after its firing TDC" causality="parameter" variability="tunable">
-      <Real unit="rad" displayUnit="deg" min="0.0" max="0.6283185307179586" start="0.17453292519943295"/>
+    <ScalarVariable name="speed_cv_band" valueReference="274" description="Band of speed_cv: non-uniformity beyond it starts the fuel compensation" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="10.0" start="0.004"/>
     </ScalarVariable>
-    <ScalarVariable name="acceleration_window_length" valueReference="275" description="Length of each cylinder&apos;s angular-acceleration window" causality="parameter" variability="tunable">
-      <Real unit="rad" displayUnit="deg" min="0.017453292519943295" max="0.6283185307179586" start="0.3490658503988659"/>
+    <ScalarVariable name="speed_stage" valueReference="275" description="Strategy 1&apos;s instantaneous-speed stage: the cylinders&apos; work from the crank speed&apos;s half orders, fused with the exhaust temperatures (false: the exhaust-temperature loop alone)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_cv_band" valueReference="276" description="Band of speed_cv: non-uniformity beyond it starts the fuel compensation" causality="parameter" variability="tunable">
-      <Real unit="1" displayUnit="%" min="0.0" max="10.0" start="0.02"/>
+    <ScalarVariable name="thermocouple_plausibility_limit" valueReference="276" description="A thermocouple whose reading departs further than this from what its cylinder&apos;s work estimate implies is reported (cylinder_status 3) and weighted down" causality="parameter" variability="tunable">
+      <Real unit="K" displayUnit="degC" min="1.0" max="500.0" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="regulation_band" valueReference="277" description="Relative speed deviation from the governor&apos;s reference beyond which compensation is held off" causality="parameter" variability="tunable">
+    <ScalarVariable name="work_per_fuel_ratio" valueReference="277" description="Relative work a cylinder gains per unit of fuel ratio: the marginal efficiency of a longer injection against the mean&apos;s (the added fuel burns last, at a lower expansion ratio)" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.3" max="1.5" start="0.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="regulation_band" valueReference="278" description="Relative speed deviation from the governor&apos;s reference beyond which compensation is held off" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="exhaust_valid_delay" valueReference="278" description="Running time after the start (or a warm start) before exhaust temperatures are used" causality="parameter" variability="tunable">
+    <ScalarVariable name="exhaust_valid_delay" valueReference="279" description="Running time after the start (or a warm start) before exhaust temperatures are used" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0.0" max="3600.0" start="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor_minimum" valueReference="279" description="Lowest plausible exhaust thermocouple reading" causality="parameter" variability="tunable">
+    <ScalarVariable name="sensor_minimum" valueReference="280" description="Lowest plausible exhaust thermocouple reading" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" min="0.0" max="2000.0" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor_maximum" valueReference="280" description="Highest plausible exhaust thermocouple reading" causality="parameter" variability="tunable">
+    <ScalarVariable name="sensor_maximum" valueReference="281" description="Highest plausible exhaust thermocouple reading" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" min="0.0" max="2000.0" start="1400.0"/>
     </ScalarVariable>
-    <ScalarVariable name="misfire_temperature_drop" valueReference="281" description="A cylinder reading this much below the mean of the others is misfiring" causality="parameter" variability="tunable">
+    <ScalarVariable name="misfire_temperature_drop" valueReference="282" description="A cylinder reading this much below the mean of the others is misfiring" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" min="1.0" max="1000.0" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="misfire_alarm_limit" valueReference="282" description="More misfiring cylinders than this raise alarm" causality="parameter" variability="tunable">
+    <ScalarVariable name="misfire_alarm_limit" valueReference="283" description="More misfiring cylinders than this raise alarm" causality="parameter" variability="tunable">
       <Integer min="0" max="20" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="misfire_shutdown_limit" valueReference="283" description="More misfiring cylinders than this raise shutdown and stop all injection" causality="parameter" variability="tunable">
+    <ScalarVariable name="misfire_shutdown_limit" valueReference="284" description="More misfiring cylinders than this raise shutdown and stop all injection" causality="parameter" variability="tunable">
       <Integer min="0" max="20" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_interval" valueReference="284" description="Time between exhaust-temperature compensation steps (the thermocouples settle in between)" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_interval" valueReference="285" description="Time between exhaust-temperature compensation steps (the thermocouples settle in between)" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0.1" max="3600.0" start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_gain" valueReference="285" description="Fraction of the estimated fuel error corrected per compensation step" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_gain" valueReference="286" description="Fraction of the estimated fuel error corrected per compensation step" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="2.0" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_max_step" valueReference="286" description="Largest change of a fuel ratio per step" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_max_step" valueReference="287" description="Largest change of a fuel ratio per step" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_max_deviation" valueReference="287" description="Largest distance of a fuel ratio from 1" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_max_deviation" valueReference="288" description="Largest distance of a fuel ratio from 1" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.15"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_limit" valueReference="288" description="Compensation counter: steps without improving uniformity after which adjusting stops" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_limit" valueReference="289" description="Compensation counter: steps without improving uniformity after which adjusting stops" causality="parameter" variability="tunable">
       <Integer min="0" max="10000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="temperature_fuel_sensitivity" valueReference="289" description="Relative exhaust temperature rise over the charge air per relative fuel change of one cylinder" causality="parameter" variability="tunable">
+    <ScalarVariable name="temperature_fuel_sensitivity" valueReference="290" description="Relative exhaust temperature rise over the charge air per relative fuel change of one cylinder" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.05" max="10.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="temperature_dead_band" valueReference="290" description="Exhaust temperature deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
+    <ScalarVariable name="temperature_dead_band" valueReference="291" description="Exhaust temperature deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" min="0.0" max="100.0" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_temperature_offset[1]" valueReference="291" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 1: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_temperature_offset[1]" valueReference="292" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 1: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_temperature_offset[2]" valueReference="292" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 2: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_temperature_offset[2]" valueReference="293" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 2: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_temperature_offset[3]" valueReference="293" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 3: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_temperature_offset[3]" valueReference="294" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 3: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_temperature_offset[4]" valueReference="294" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 4: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_temperature_offset[4]" valueReference="295" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 4: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" start="80.0"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_temperature_offset[5]" valueReference="295" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 5: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_temperature_offset[5]" valueReference="296" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 5: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" start="115.0"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_temperature_offset[6]" valueReference="296" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 6: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_temperature_offset[6]" valueReference="297" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 6: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" start="165.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_interval" valueReference="297" description="Time between cylinder-pressure loop steps (IMEP averaged in between)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_interval" valueReference="298" description="Time between cylinder-pressure loop steps (IMEP averaged in between)" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0.01" max="3600.0" start="4.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain" valueReference="298" description="Fraction of each cylinder&apos;s relative IMEP deviation corrected per pressure-loop step" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_gain" valueReference="299" description="Fraction of each cylinder&apos;s relative IMEP deviation corrected per pressure-loop step" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="2.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_dead_band" valueReference="299" description="Relative IMEP deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_dead_band" valueReference="300" description="Relative IMEP deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.0002"/>
     </ScalarVariable>
-    <ScalarVariable name="task_period" valueReference="300" description="Period of the controller&apos;s base task, as an engine-control unit&apos;s 1 ms task: governor, injection map, rail control, exhaust-temperature analysis, misfire handling and compensation run at the first communication point at or after each period (at every point when the communication step is longer), while crank speed and angle are sampled at every communication point. 0: the task runs at every communication point" causality="parameter" variability="fixed">
+    <ScalarVariable name="task_period" valueReference="301" description="Period of the controller&apos;s base task, as an engine-control unit&apos;s 1 ms task: governor, injection map, rail control, exhaust-temperature analysis, misfire handling and compensation run at the first communication point at or after each period (at every point when the communication step is longer), while crank speed and angle are sampled at every communication point. 0: the task runs at every communication point" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="0.0" max="0.1" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_demand" valueReference="302" description="Fuel per cylinder and cycle demanded by the governor (before the ratios)" causality="local" variability="continuous">
+      <Real unit="kg" displayUnit="mg"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order[1]" valueReference="303" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 1: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order[2]" valueReference="304" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 2: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order[3]" valueReference="305" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 3: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order[4]" valueReference="306" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 4: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order[5]" valueReference="307" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 5: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order[6]" valueReference="308" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 6: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order[7]" valueReference="309" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 7: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order[8]" valueReference="310" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 8: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order[9]" valueReference="311" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 9: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order[10]" valueReference="312" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 10: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order_error[1]" valueReference="313" description="Standard error of speed_order[1] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order_error[2]" valueReference="314" description="Standard error of speed_order[2] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order_error[3]" valueReference="315" description="Standard error of speed_order[3] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order_error[4]" valueReference="316" description="Standard error of speed_order[4] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order_error[5]" valueReference="317" description="Standard error of speed_order[5] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order_error[6]" valueReference="318" description="Standard error of speed_order[6] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order_error[7]" valueReference="319" description="Standard error of speed_order[7] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order_error[8]" valueReference="320" description="Standard error of speed_order[8] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order_error[9]" valueReference="321" description="Standard error of speed_order[9] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_order_error[10]" valueReference="322" description="Standard error of speed_order[10] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[1]" valueReference="323" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A1 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[2]" valueReference="324" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A2 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[3]" valueReference="325" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A3 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[4]" valueReference="326" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A4 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[5]" valueReference="327" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A5 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[6]" valueReference="328" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A6 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[7]" valueReference="329" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A7 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[8]" valueReference="330" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A8 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[9]" valueReference="331" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A9 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[10]" valueReference="332" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A10 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[11]" valueReference="333" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B1 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[12]" valueReference="334" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B2 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[13]" valueReference="335" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B3 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[14]" valueReference="336" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B4 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[15]" valueReference="337" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B5 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[16]" valueReference="338" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B6 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[17]" valueReference="339" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B7 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[18]" valueReference="340" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B8 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[19]" valueReference="341" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B9 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="work_estimate[20]" valueReference="342" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B10 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[1]" valueReference="343" description="The relative work excess of cylinder A1 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[2]" valueReference="344" description="The relative work excess of cylinder A2 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[3]" valueReference="345" description="The relative work excess of cylinder A3 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[4]" valueReference="346" description="The relative work excess of cylinder A4 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[5]" valueReference="347" description="The relative work excess of cylinder A5 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[6]" valueReference="348" description="The relative work excess of cylinder A6 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[7]" valueReference="349" description="The relative work excess of cylinder A7 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[8]" valueReference="350" description="The relative work excess of cylinder A8 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[9]" valueReference="351" description="The relative work excess of cylinder A9 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[10]" valueReference="352" description="The relative work excess of cylinder A10 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[11]" valueReference="353" description="The relative work excess of cylinder B1 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[12]" valueReference="354" description="The relative work excess of cylinder B2 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[13]" valueReference="355" description="The relative work excess of cylinder B3 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[14]" valueReference="356" description="The relative work excess of cylinder B4 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[15]" valueReference="357" description="The relative work excess of cylinder B5 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[16]" valueReference="358" description="The relative work excess of cylinder B6 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[17]" valueReference="359" description="The relative work excess of cylinder B7 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[18]" valueReference="360" description="The relative work excess of cylinder B8 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[19]" valueReference="361" description="The relative work excess of cylinder B9 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_work_estimate[20]" valueReference="362" description="The relative work excess of cylinder B10 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

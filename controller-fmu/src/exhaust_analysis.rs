@@ -54,6 +54,20 @@ pub fn statistics(readings: &[f64], excluded: &[bool; CYLINDERS]) -> ExhaustStat
     ExhaustStatistics { used, mean, standard_deviation: variance.sqrt(), deviation }
 }
 
+/// Coefficient of variation (standard deviation over |mean|) of the values whose `used` is true.
+pub fn coefficient_of_variation(values: &[f64], used: &[bool]) -> f64 {
+    let n = used.iter().filter(|&&u| u).count();
+    if n < 2 {
+        return 0.0;
+    }
+    let mean = values.iter().zip(used).filter(|(_, &u)| u).map(|(v, _)| v).sum::<f64>() / n as f64;
+    let variance = values.iter().zip(used).filter(|(_, &u)| u).map(|(v, _)| (v - mean).powi(2)).sum::<f64>() / n as f64;
+    if mean.abs() < 1e-12 {
+        return 0.0;
+    }
+    variance.sqrt() / mean.abs()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

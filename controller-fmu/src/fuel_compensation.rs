@@ -2,7 +2,9 @@
 //! on the base quantity (1 none, 0 no injection), moved in steps that grow with the cylinder's
 //! deviation but stay bounded, spaced so the thermocouples settle between steps, and kept
 //! centred so the total fuel stays the governor's. A compensation counter stops adjusting when
-//! steps go on without improving uniformity (Figure 17).
+//! steps go on without improving uniformity (Figure 17), and then goes back to the best ratios it
+//! found rather than holding wherever it stopped: a loop whose estimate misleads it can never
+//! leave the engine worse than the best it measured.
 
 use serde::{Deserialize, Serialize};
 use signals::cylinders::CYLINDERS;
@@ -88,6 +90,8 @@ pub struct FuelCompensation {
     /// time of the next step (NaN until the loop first runs)
     next_step: f64,
     best_spread: f64,
+    /// the ratios in force while the best spread was measured
+    best_ratio: [f64; CYLINDERS],
     without_improvement: i32,
     /// the compensation counter ran out: ratios are held
     pub frozen: bool,
@@ -99,6 +103,7 @@ impl Default for FuelCompensation {
             ratio: [1.0; CYLINDERS],
             next_step: f64::NAN,
             best_spread: f64::INFINITY,
+            best_ratio: [1.0; CYLINDERS],
             without_improvement: 0,
             frozen: false,
         }
@@ -124,8 +129,9 @@ impl FuelCompensation {
         false
     }
 
-    /// One compensation step; `spread` is the uniformity measure (lower is better) the counter
-    /// judges progress by. Returns whether the counter has now stopped the loop.
+    /// One compensation step; `spread` is the uniformity measure (lower is better) of the ratios
+    /// in force until now, which the counter judges progress by. Returns whether the counter has
+    /// now stopped the loop (and put back the best ratios).
     pub fn step(
         &mut self,
         relative_error: &[f64; CYLINDERS],
@@ -136,11 +142,13 @@ impl FuelCompensation {
     ) -> bool {
         if spread < self.best_spread * (1.0 - IMPROVEMENT) {
             self.best_spread = spread;
+            self.best_ratio = self.ratio;
             self.without_improvement = 0;
         } else {
             self.without_improvement += 1;
             if self.without_improvement > s.limit {
                 self.frozen = true;
+                self.ratio = self.best_ratio;
                 return true;
             }
         }
@@ -226,6 +234,25 @@ mod tests {
         assert!(c.step(&error, 10.0, &[true; CYLINDERS], &[true; CYLINDERS], &s));
         assert!(c.frozen);
         assert!(!c.due(100.0, true, &s));
+    }
+
+    /// Steps that make things worse end at the ratios of the best spread measured.
+    #[test]
+    fn the_counter_goes_back_to_the_best_ratios() {
+        let s = settings();
+        let mut c = FuelCompensation::default();
+        let mut error = [0.0; CYLINDERS];
+        error[2] = 0.01;
+        let all = [true; CYLINDERS];
+        assert!(!c.step(&error, 1.0, &all, &all, &s)); // spread 1.0 measured at ratios 1
+        let after_first = c.ratio;
+        assert!(!c.step(&error, 0.5, &all, &all, &s)); // better: these ratios are the best
+        let mut stopped = false;
+        for _ in 0..=s.limit {
+            stopped = c.step(&error, 2.0, &all, &all, &s);
+        }
+        assert!(stopped && c.frozen);
+        assert_eq!(c.ratio, after_first);
     }
 
     #[test]

@@ -3,6 +3,8 @@
 //! The model struct holds the controller state; the FMI 2.0 layer around it comes from
 //! `fmi-export`. One module per controller function.
 
+pub mod balance_observer;
+pub mod crank_orders;
 pub mod cycle_speed;
 pub mod exhaust_analysis;
 pub mod fuel_compensation;
@@ -12,9 +14,11 @@ pub mod misfire;
 pub mod model;
 pub mod pressure_loop;
 pub mod rail_control;
-pub mod speed_analysis;
+pub mod speed_signature_table;
+pub mod speed_stage;
 pub mod synchronous_speed;
 pub mod table;
+pub mod work_estimate;
 
 pub use model::ControllerModel;
 

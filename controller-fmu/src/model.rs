@@ -1,11 +1,13 @@
 //! The controller as the FMI runtime sees it: reads the engine's outputs, the operator inputs and
 //! the parameters, runs the functions of the paper's Figure 12 and writes the engine commands.
 //!
-//! At every communication point the crank speed and angle are sampled for the
-//! instantaneous-speed analysis (`speed_cv`). Once per `task_period`, as an engine-control
+//! At every communication point the crank speed and angle are sampled for the governor's speed
+//! and the crank speed's half orders (`speed_order`, `speed_cv`: every `compensation_interval`
+//! of steady running). Once per `task_period`, as an engine-control
 //! unit's base task: governor, base map and rail control (all strategies); with `strategy` 1
 //! or 2 the exhaust-temperature analysis, sensor checks and misfire shielding; with 1 the
-//! exhaust-temperature compensation, with 2 the cylinder-pressure loop. Between tasks the
+//! compensation on the exhaust temperatures fused with the speed stage, with 2 the
+//! cylinder-pressure loop. Between tasks the
 //! commands hold. The controller sees only the engine's outputs.
 
 use fmi_export::{Logger, Model, ModelError, Outcome, Status};
@@ -14,22 +16,35 @@ use signals::controller::{ports, ControllerPorts};
 use signals::cylinders::CYLINDERS;
 use signals::{Interface, Values};
 
-use crate::exhaust_analysis::{statistics, SensorCheck};
+use crate::balance_observer::BalanceObserver;
+use crate::crank_orders::{CrankOrders, OrderMeans};
+use crate::exhaust_analysis::{coefficient_of_variation, statistics, ExhaustStatistics, SensorCheck};
 use crate::fuel_compensation::{temperature_error, CompensationSettings, FuelCompensation};
 use crate::governor::{Governor, GovernorInputs, GovernorSettings, Phase};
 use crate::injection_map::{map_point, pulse_spectrum, rail_setpoint, MapSettings};
 use crate::misfire::MisfireDetection;
 use crate::pressure_loop::{Geometry, ImepMeter};
 use crate::rail_control::RailControl;
-use crate::speed_analysis::{coefficient_of_variation, SpeedAnalysis};
+use crate::speed_stage::{observe, speed_cv, work_from_speed, SpeedObservation};
 use crate::synchronous_speed::SynchronousSpeed;
 use crate::table::interpolate;
+use crate::work_estimate::{fuse, TemperatureReading};
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ControllerModel {
     governor: Governor,
     rail: RailControl,
-    speed: SpeedAnalysis,
+    /// the crank speed's half orders over the current analysis interval
+    orders: CrankOrders,
+    /// end of the current analysis interval (NaN: not running steady)
+    orders_due: f64,
+    /// the last interval's half orders
+    latest_orders: Option<OrderMeans>,
+    speed_cv: f64,
+    /// thermocouples found implausible against the speed stage (latched, weighted down)
+    implausible: [bool; CYLINDERS],
+    /// strategy 1's open-loop pattern over its steps
+    balance: BalanceObserver,
     /// the governor's speed: the tooth speed less its learned periodic part
     governor_speed: SynchronousSpeed,
     governed_speed: f64,
@@ -51,13 +66,20 @@ pub struct ControllerModel {
 const TASK_TIME_TOLERANCE: f64 = 1e-9;
 /// Time constant of the governor's speed filter, s (15 teeth at rated).
 const GOVERNOR_SPEED_FILTER: f64 = 0.005;
+/// Plausibility weight of a thermocouple found implausible (its reading's variance × 100).
+const IMPLAUSIBLE_WEIGHT: f64 = 0.01;
 
 impl Default for ControllerModel {
     fn default() -> Self {
         ControllerModel {
             governor: Governor::default(),
             rail: RailControl::default(),
-            speed: SpeedAnalysis::default(),
+            orders: CrankOrders::default(),
+            orders_due: f64::NAN,
+            latest_orders: None,
+            speed_cv: 0.0,
+            implausible: [false; CYLINDERS],
+            balance: BalanceObserver::default(),
             governor_speed: SynchronousSpeed::default(),
             governed_speed: 0.0,
             sensors: SensorCheck::default(),
@@ -189,34 +211,49 @@ impl ControllerModel {
         v.reals_mut(p.main_duration).copy_from_slice(&duration[1]);
         v.reals_mut(p.post_duration).copy_from_slice(&duration[2]);
         v.set_boolean(p.starter_on, governed.starter_on);
+        v.set_real(p.fuel_demand, governed.fuel);
         v.set_real(p.rail_pump_command, pump);
     }
 }
 
 impl ControllerModel {
-    /// The instantaneous-speed analysis' sample, at every communication point (an ECU's crank
-    /// interrupt, not its task): window edges are interpolated between samples, so they must be
-    /// close. Shielded cylinders stay out of the CV.
+    /// The half orders' sample, at every communication point (an ECU's crank interrupt, not its
+    /// task).
     fn sample_speed(&mut self, v: &Values, time: f64) {
         let p = ports();
-        let q = &p.parameters;
-        let excluded = if v.integer(p.strategy) >= 1 { self.misfire.misfiring } else { [false; CYLINDERS] };
-        self.speed.sample(
-            time,
-            v.real(p.crank_angle),
-            v.real(p.crank_speed),
-            v.real(q.acceleration_window_offset),
-            v.real(q.acceleration_window_length),
-            &excluded,
-        );
+        self.orders.sample(time, v.real(p.crank_angle), v.real(p.crank_speed));
     }
 
-    /// Each cylinder's mean window acceleration since the last call (for experiments in-process).
-    pub fn take_acceleration_means(&mut self) -> [Option<f64>; CYLINDERS] {
-        self.speed.take_means()
+    /// Closes an analysis interval of the half orders every `interval` of steady running (the
+    /// sums restart whenever the engine is not): returns whether one closed now.
+    fn analysis_due(&mut self, time: f64, steady: bool, interval: f64) -> bool {
+        if !steady {
+            self.orders_due = f64::NAN;
+            return false;
+        }
+        if self.orders_due.is_nan() {
+            self.orders.restart();
+            self.orders_due = time + interval;
+            return false;
+        }
+        if time + 1e-12 < self.orders_due {
+            return false;
+        }
+        self.orders_due = time + interval;
+        self.latest_orders = self.orders.take();
+        true
     }
 
-    /// Speed analysis, exhaust-temperature analysis, misfire handling and the strategy's
+    /// The speed stage's observation of the last interval (None off the calibration, or while a
+    /// cylinder is shielded: its signature is not a small deviation's).
+    fn speed_observation(&self, v: &Values, fuel: f64, shielded: &[bool; CYLINDERS]) -> Option<SpeedObservation> {
+        if shielded.iter().any(|&s| s) {
+            return None;
+        }
+        observe(self.latest_orders.as_ref()?, fuel, v.real(ports().engine_speed))
+    }
+
+    /// Speed stage, exhaust-temperature analysis, misfire handling and the strategy's
     /// compensation loop; returns each cylinder's fuel ratio and writes the status outputs.
     fn uniformity(&mut self, v: &mut Values, time: f64, fuel: f64, log: &Logger) -> [f64; CYLINDERS] {
         let p = ports();
@@ -272,35 +309,59 @@ impl ControllerModel {
         let steady = self.governor.phase == Phase::Running
             && (v.real(p.engine_speed) - self.governor.reference).abs()
                 <= v.real(q.regulation_band) * self.governor.reference;
-        self.compensation_started |= monitoring && valid && self.speed.cv > v.real(q.speed_cv_band);
+        let speed_stage = v.boolean(q.speed_stage);
+        let analysed = self.analysis_due(time, valid && steady, v.real(q.compensation_interval));
+        let observation = if analysed { self.speed_observation(v, fuel, &shielded) } else { None };
+        if analysed {
+            let seen = observation.as_ref().and_then(work_from_speed);
+            self.speed_cv = seen.as_ref().map_or(0.0, speed_cv);
+            let seen: [f64; CYLINDERS] = seen.map_or([0.0; CYLINDERS], |x| std::array::from_fn(|k| x[k]));
+            v.reals_mut(p.speed_work_estimate).copy_from_slice(&seen);
+            if let Some(orders) = &self.latest_orders {
+                v.reals_mut(p.speed_order).copy_from_slice(&orders.mean);
+                let errors = orders.variance.map(f64::sqrt);
+                v.reals_mut(p.speed_order_error).copy_from_slice(&errors);
+            }
+        }
+        // the speed index gates the start; without the speed stage the temperatures alone do
+        self.compensation_started |= monitoring && valid && (!speed_stage || self.speed_cv > v.real(q.speed_cv_band));
 
         let ratio = match strategy {
             1 => {
                 let s = compensation_settings(v, p, v.real(q.compensation_interval), v.real(q.compensation_gain));
                 self.exhaust_loop.shield(&active, &s);
                 let loop_running = valid && steady && self.compensation_started;
-                if self.exhaust_loop.due(time, loop_running, &s) {
+                if analysed && loop_running && !self.exhaust_loop.frozen {
                     let excluded: [bool; CYLINDERS] = std::array::from_fn(|k| self.sensors.failed[k] || shielded[k]);
                     let stats = statistics(&readings, &excluded);
                     // relative fuel excess from the temperature rise over the charge air
                     let rise =
                         (stats.mean - v.real(p.boost_temperature)).max(1.0) * v.real(q.temperature_fuel_sensitivity);
-                    let offset = interpolate(v.reals(q.map_fuel), v.reals(q.compensation_temperature_offset), fuel);
-                    let (error, spread) = temperature_error(
-                        &stats.deviation,
-                        &stats.used,
-                        &self.exhaust_loop.ratio,
-                        offset,
-                        rise,
-                        v.real(q.temperature_dead_band),
-                    );
-                    if error.iter().any(|&e| e != 0.0)
-                        && self.exhaust_loop.step(&error, spread, &stats.used, &active, &s)
+                    let step = match observation.as_ref().filter(|_| speed_stage) {
+                        Some(obs) => self.fused_error(obs, &stats, rise, fuel, v, time, log),
+                        None => {
+                            let offset =
+                                interpolate(v.reals(q.map_fuel), v.reals(q.compensation_temperature_offset), fuel);
+                            temperature_error(
+                                &stats.deviation,
+                                &stats.used,
+                                &self.exhaust_loop.ratio,
+                                offset,
+                                rise,
+                                v.real(q.temperature_dead_band),
+                            )
+                        }
+                    };
+                    let (error, spread) = step;
+                    // with the speed stage the counter judges by what the speed sees, which the
+                    // temperatures cannot talk it out of
+                    let spread = if speed_stage && observation.is_some() { self.speed_cv } else { spread };
+                    if self.exhaust_loop.step(&error, spread, &stats.used, &active, &s)
                         && log.wants(Status::Ok, "logEvents")
                     {
                         log.info(
                             "logEvents",
-                            &format!("t = {time:.3} s: compensation counter ran out, fuel ratios held"),
+                            &format!("t = {time:.3} s: compensation counter ran out, back to the best fuel ratios"),
                         );
                     }
                 }
@@ -352,6 +413,8 @@ impl ControllerModel {
                 2
             } else if self.sensors.failed[k] {
                 1
+            } else if strategy == 1 && self.implausible[k] {
+                3
             } else {
                 0
             }
@@ -360,8 +423,76 @@ impl ControllerModel {
         v.integers_mut(p.cylinder_status).copy_from_slice(&status);
         v.set_boolean(p.alarm, monitoring && self.misfire.alarm);
         v.set_boolean(p.shutdown, shutdown);
-        v.set_real(p.speed_cv, self.speed.cv);
+        v.set_real(p.speed_cv, self.speed_cv);
         ratio
+    }
+}
+
+impl ControllerModel {
+    /// Strategy 1's step with the speed stage: each cylinder's relative work excess from the
+    /// speed fused with the temperatures, thermocouples that contradict it latched implausible
+    /// and weighted down; returns the errors (dead band applied) and the fused pattern's RMS.
+    fn fused_error(
+        &mut self,
+        obs: &SpeedObservation,
+        stats: &ExhaustStatistics,
+        rise: f64,
+        fuel: f64,
+        v: &mut Values,
+        time: f64,
+        log: &Logger,
+    ) -> ([f64; CYLINDERS], f64) {
+        let q = &ports().parameters;
+        let eta = v.real(q.work_per_fuel_ratio);
+        let ratio = &self.exhaust_loop.ratio;
+        let n = stats.used.iter().filter(|&&u| u).count().max(1) as f64;
+        let mean_ratio = (0..CYLINDERS).filter(|&k| stats.used[k]).map(|k| ratio[k]).sum::<f64>() / n;
+        let offsets: [f64; CYLINDERS] = std::array::from_fn(|k| ratio[k] - mean_ratio);
+        let relative: [f64; CYLINDERS] = std::array::from_fn(|k| stats.deviation[k] / rise);
+        self.balance.follow(fuel);
+        let means = self.balance.add(obs, &relative, &stats.used, &offsets, eta);
+        let mut reading = TemperatureReading {
+            relative: means.temperature,
+            used: means.used,
+            weight: self.implausible.map(|i| if i { IMPLAUSIBLE_WEIGHT } else { 1.0 }),
+        };
+        let Some(mut fused) = fuse(&means.speed, &reading) else {
+            return ([0.0; CYLINDERS], f64::INFINITY);
+        };
+        let limit = v.real(q.thermocouple_plausibility_limit) / rise;
+        let newly: [bool; CYLINDERS] =
+            std::array::from_fn(|k| stats.used[k] && !self.implausible[k] && fused.residual[k].abs() > limit);
+        if newly.iter().any(|&n| n) {
+            for k in (0..CYLINDERS).filter(|&k| newly[k]) {
+                self.implausible[k] = true;
+                reading.weight[k] = IMPLAUSIBLE_WEIGHT;
+            }
+            if log.wants(Status::Ok, "logEvents") {
+                log.info(
+                    "logEvents",
+                    &format!(
+                        "t = {time:.3} s: exhaust temperature implausible against the speed stage, cylinder {}",
+                        cylinder_names(&newly)
+                    ),
+                );
+            }
+            fused = fuse(&means.speed, &reading).unwrap_or(fused);
+        }
+        // the pattern now: the open-loop one moved by the ratios in force
+        let work: [f64; CYLINDERS] = std::array::from_fn(|k| fused.work[k] + eta * offsets[k]);
+        v.reals_mut(ports().work_estimate).copy_from_slice(&work);
+        let dead_band = v.real(q.temperature_dead_band) / rise;
+        let error = std::array::from_fn(|k| {
+            // in fuel: the ratio that undoes it
+            let e = if stats.used[k] { work[k] / eta } else { 0.0 };
+            if e.abs() > dead_band {
+                e
+            } else {
+                0.0
+            }
+        });
+        let spread = (work.iter().map(|w| w * w).sum::<f64>() / CYLINDERS as f64).sqrt();
+        (error, spread)
     }
 }
 
@@ -408,7 +539,7 @@ impl Model for ControllerModel {
     }
 
     fn validate(&self) -> Result<(), String> {
-        if self.governor_speed.is_consistent() {
+        if self.governor_speed.is_consistent() && self.orders.is_consistent() {
             Ok(())
         } else {
             Err("the restored controller state is malformed".into())

@@ -25,7 +25,7 @@ pub const FUEL_RATIO: Signal = Signal::real(
 pub const CYLINDER_STATUS: Signal = Signal::integer(
     "cylinder_status",
     0,
-    "Status of cylinder {cyl}: 0 normal, 1 exhaust-temperature signal invalid, 2 misfire (shielded)",
+    "Status of cylinder {cyl}: 0 normal, 1 exhaust-temperature signal invalid (out of range, not used), 2 misfire (shielded), 3 exhaust temperature implausible against the cylinder's work as the crank speed sees it (weighted down)",
 )
 .per_cylinder();
 pub const ALARM: Signal = Signal::boolean("alarm", false, "More misfiring cylinders than the alarm limit");
@@ -35,7 +35,41 @@ pub const SPEED_CV: Signal = Signal::real(
     "speed_cv",
     ONE,
     0.0,
-    "Coefficient of variation of the per-cylinder crankshaft angular acceleration over the last cycle",
+    "Non-uniformity of the cylinders' work as the crank speed's half orders 0.5..4.5 see it over the last analysis interval: the coefficient of variation of the work pattern estimated from them, scaled to all 19 patterns (0 while the speed stage has no estimate)",
+);
+pub const SPEED_ORDER: Signal = Signal::real(
+    "speed_order",
+    ONE,
+    0.0,
+    "The relative crank speed's half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle's crank angle), component {i}: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5",
+)
+.table(&[0.0; 10]);
+pub const SPEED_ORDER_ERROR: Signal = Signal::real(
+    "speed_order_error",
+    ONE,
+    0.0,
+    "Standard error of speed_order[{i}] from the spread of its 8-cycle block means",
+)
+.table(&[0.0; 10]);
+pub const WORK_ESTIMATE: Signal = Signal::real(
+    "work_estimate",
+    ONE,
+    0.0,
+    "Strategy 1's estimate at its last step of the relative work excess of cylinder {cyl} (speed stage fused with the exhaust temperatures)",
+)
+.per_cylinder();
+pub const SPEED_WORK_ESTIMATE: Signal = Signal::real(
+    "speed_work_estimate",
+    ONE,
+    0.0,
+    "The relative work excess of cylinder {cyl} that the crank speed's half orders alone imply over the last analysis interval (their speed_cv)",
+)
+.per_cylinder();
+pub const FUEL_DEMAND: Signal = Signal::real(
+    "fuel_demand",
+    KILOGRAM,
+    0.0,
+    "Fuel per cylinder and cycle demanded by the governor (before the ratios)",
 );
 
 pub const STRATEGY: Signal = Signal::integer(
@@ -111,6 +145,11 @@ pub struct ControllerPorts {
     pub connecting_rod_ratio: Port,
     pub parameters: ParameterPorts,
     pub task_period: Port,
+    pub fuel_demand: Port,
+    pub speed_order: Port,
+    pub speed_order_error: Port,
+    pub work_estimate: Port,
+    pub speed_work_estimate: Port,
 }
 
 pub const MODEL_INFO: ModelInfo = ModelInfo {
@@ -175,6 +214,11 @@ fn build() -> (Interface, ControllerPorts) {
         parameters: add_parameters(&mut b),
         // last, so the value references before it stay as they were
         task_period: b.add_fixed(TASK_PERIOD),
+        fuel_demand: b.add(FUEL_DEMAND, Causality::Local),
+        speed_order: b.add(SPEED_ORDER, Causality::Local),
+        speed_order_error: b.add(SPEED_ORDER_ERROR, Causality::Local),
+        work_estimate: b.add(WORK_ESTIMATE, Causality::Local),
+        speed_work_estimate: b.add(SPEED_WORK_ESTIMATE, Causality::Local),
     };
     (b.build(), ports)
 }

@@ -102,8 +102,8 @@ pub const POST_DELAY: Signal =
 pub const INJECTOR_NOMINAL_FLOW: Signal = Signal::real(
     "injector_nominal_flow",
     KILOGRAM_PER_SECOND,
-    0.1819,
-    "Nominal injector characteristic: needle-open flow at 1000 bar across the nozzle (flow grows with its square root)",
+    0.180,
+    "Nominal injector characteristic, the injector data sheet's: needle-open flow at 1000 bar across the nozzle (flow grows with its square root)",
 )
 .range(0.01, 2.0);
 pub const INJECTOR_DEAD_TIME: Signal =
@@ -119,23 +119,32 @@ pub const RAIL_INTEGRAL_TIME: Signal =
 
 // ---- instantaneous-speed analysis --------------------------------------------------------------
 
-pub const ACCELERATION_WINDOW_OFFSET: Signal = Signal::real(
-    "acceleration_window_offset",
-    RADIAN,
-    10.0 * DEG,
-    "Start of each cylinder's angular-acceleration window after its firing TDC",
+pub const SPEED_CV_BAND: Signal = Signal::real(
+    "speed_cv_band",
+    ONE,
+    0.004,
+    "Band of speed_cv: non-uniformity beyond it starts the fuel compensation",
 )
-.range(0.0, 36.0 * DEG);
-pub const ACCELERATION_WINDOW_LENGTH: Signal = Signal::real(
-    "acceleration_window_length",
-    RADIAN,
-    20.0 * DEG,
-    "Length of each cylinder's angular-acceleration window",
+.range(0.0, 10.0);
+pub const SPEED_STAGE: Signal = Signal::boolean(
+    "speed_stage",
+    true,
+    "Strategy 1's instantaneous-speed stage: the cylinders' work from the crank speed's half orders, fused with the exhaust temperatures (false: the exhaust-temperature loop alone)",
+);
+pub const WORK_PER_FUEL_RATIO: Signal = Signal::real(
+    "work_per_fuel_ratio",
+    ONE,
+    0.9,
+    "Relative work a cylinder gains per unit of fuel ratio: the marginal efficiency of a longer injection against the mean's (the added fuel burns last, at a lower expansion ratio)",
 )
-.range(1.0 * DEG, 36.0 * DEG);
-pub const SPEED_CV_BAND: Signal =
-    Signal::real("speed_cv_band", ONE, 0.02, "Band of speed_cv: non-uniformity beyond it starts the fuel compensation")
-        .range(0.0, 10.0);
+.range(0.3, 1.5);
+pub const THERMOCOUPLE_PLAUSIBILITY_LIMIT: Signal = Signal::real(
+    "thermocouple_plausibility_limit",
+    KELVIN,
+    20.0,
+    "A thermocouple whose reading departs further than this from what its cylinder's work estimate implies is reported (cylinder_status 3) and weighted down",
+)
+.range(1.0, 500.0);
 pub const REGULATION_BAND: Signal = Signal::real(
     "regulation_band",
     ONE,
@@ -261,9 +270,10 @@ pub struct ParameterPorts {
     pub injector_dead_time: Port,
     pub rail_gain: Port,
     pub rail_integral_time: Port,
-    pub acceleration_window_offset: Port,
-    pub acceleration_window_length: Port,
     pub speed_cv_band: Port,
+    pub speed_stage: Port,
+    pub thermocouple_plausibility_limit: Port,
+    pub work_per_fuel_ratio: Port,
     pub regulation_band: Port,
     pub exhaust_valid_delay: Port,
     pub sensor_minimum: Port,
@@ -312,9 +322,10 @@ pub fn add_parameters(b: &mut InterfaceBuilder) -> ParameterPorts {
         injector_dead_time: add(INJECTOR_DEAD_TIME),
         rail_gain: add(RAIL_GAIN),
         rail_integral_time: add(RAIL_INTEGRAL_TIME),
-        acceleration_window_offset: add(ACCELERATION_WINDOW_OFFSET),
-        acceleration_window_length: add(ACCELERATION_WINDOW_LENGTH),
         speed_cv_band: add(SPEED_CV_BAND),
+        speed_stage: add(SPEED_STAGE),
+        thermocouple_plausibility_limit: add(THERMOCOUPLE_PLAUSIBILITY_LIMIT),
+        work_per_fuel_ratio: add(WORK_PER_FUEL_RATIO),
         regulation_band: add(REGULATION_BAND),
         exhaust_valid_delay: add(EXHAUST_VALID_DELAY),
         sensor_minimum: add(SENSOR_MINIMUM),

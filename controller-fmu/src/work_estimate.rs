@@ -1,0 +1,217 @@
+//! Strategy 1's estimate of each cylinder's work deviation: the speed stage's observation fused
+//! with the exhaust temperatures. What the speed observes well corrects what the temperatures
+//! get wrong (thermocouple bias, the exhaust heat of late combustion), and the temperatures cover
+//! the patterns the half orders cannot see.
+//!
+//! A hierarchical linear-Gaussian model of the engine's open-loop pattern (x: each cylinder's
+//! work over the mean, less 1, at ratios 1; balance_observer.rs refers the measurements to it):
+//! - pattern x ~ N(0, σp²·P₀), P₀ the centring projection (the governor holds the total);
+//! - speed d = A·x + n, n ~ N(0, N) (speed_stage.rs);
+//! - temperatures t_k = x_k + c + e_k, e_k ~ N(0, σt²/w_k): a cylinder's reading over the mean
+//!   per unit rise; c the common level, w_k the plausibility weight, e what makes a reading
+//!   differ from its cylinder's work (thermocouple bias, the exhaust heat of late combustion).
+//!
+//! σp and σt are found by maximizing the marginal likelihood of (d, t) on a grid (empirical
+//! Bayes), c by generalized least squares at each grid point; x is then the posterior mean. A
+//! bias kind makes σt large against what the speed sees, and the temperatures lose weight in the
+//! patterns the speed cannot check; a flow kind makes σt small, and they keep it.
+
+use std::ops::AddAssign;
+
+use nalgebra::{SMatrix, SVector};
+use signals::cylinders::CYLINDERS;
+
+use crate::crank_orders::COMPONENTS;
+use crate::speed_stage::{SpeedObservation, Work};
+
+const JOINT: usize = COMPONENTS + CYLINDERS;
+type Joint = SVector<f64, JOINT>;
+type JointMatrix = SMatrix<f64, JOINT, JOINT>;
+type Square = SMatrix<f64, CYLINDERS, CYLINDERS>;
+
+/// Grid of the standard deviations searched (relative work), logarithmic: 0.05 % .. 8 %.
+const GRID: usize = 15;
+const SD_LOW: f64 = 5e-4;
+const SD_HIGH: f64 = 0.08;
+/// Standard deviation left to the mean of x (the governor's part): nearly none.
+const MEAN_SD: f64 = 1e-4;
+/// Variance given to a missing reading (failed or shielded): no information.
+const MISSING_VARIANCE: f64 = 1e4;
+
+/// P₀ = I − 11ᵀ/n: removes the mean.
+pub fn centring() -> Square {
+    Square::identity() - Square::from_element(1.0 / CYLINDERS as f64)
+}
+
+/// The temperatures as the estimator takes them.
+#[derive(Debug, Clone, Copy)]
+pub struct TemperatureReading {
+    /// each reading less the mean of the used ones, over the rise per unit fuel
+    pub relative: [f64; CYLINDERS],
+    pub used: [bool; CYLINDERS],
+    /// plausibility weight of each reading (1 sound, small when implausible)
+    pub weight: [f64; CYLINDERS],
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct Fused {
+    /// each cylinder's relative work deviation, estimated
+    pub work: [f64; CYLINDERS],
+    pub pattern_sd: f64,
+    pub temperature_sd: f64,
+    /// each used reading less what the estimate implies (relative units; 0 when unused)
+    pub residual: [f64; CYLINDERS],
+}
+
+struct Fit {
+    log_likelihood: f64,
+    level: f64,
+    x: Work,
+}
+
+fn fit(obs: &SpeedObservation, t: &TemperatureReading, pattern_sd: f64, temperature_sd: f64) -> Option<Fit> {
+    let covariance_x =
+        centring() * (pattern_sd * pattern_sd) + Square::from_element(MEAN_SD * MEAN_SD / CYLINDERS as f64);
+    // H = [A; I]: the joint covariance H Σx Hᵀ + noise
+    let h = SMatrix::<f64, JOINT, CYLINDERS>::from_fn(|r, k| {
+        if r < COMPONENTS {
+            obs.signature[(r, k)]
+        } else if r - COMPONENTS == k {
+            1.0
+        } else {
+            0.0
+        }
+    });
+    let temperature_noise = Joint::from_fn(|r, _| {
+        let k = r.saturating_sub(COMPONENTS);
+        match (r < COMPONENTS, t.used[k]) {
+            (true, _) => 0.0,
+            (false, true) => temperature_sd * temperature_sd / t.weight[k].max(1e-6),
+            (false, false) => MISSING_VARIANCE,
+        }
+    });
+    let mut s: JointMatrix = h * covariance_x * h.transpose() + JointMatrix::from_diagonal(&temperature_noise);
+    s.fixed_view_mut::<COMPONENTS, COMPONENTS>(0, 0).add_assign(&obs.covariance_at(pattern_sd));
+    let chol = s.cholesky()?;
+    let z = Joint::from_fn(|r, _| {
+        if r < COMPONENTS {
+            obs.deviation[r]
+        } else if t.used[r - COMPONENTS] {
+            t.relative[r - COMPONENTS]
+        } else {
+            0.0
+        }
+    });
+    // the level c of the temperatures: generalized least squares
+    let f = Joint::from_fn(|r, _| if r >= COMPONENTS { 1.0 } else { 0.0 });
+    let s_inv_f = chol.solve(&f);
+    let s_inv_z = chol.solve(&z);
+    let level = f.dot(&s_inv_z) / f.dot(&s_inv_f).max(1e-300);
+    let residual = z - f * level;
+    let s_inv_r = chol.solve(&residual);
+    let log_det: f64 = chol.l().diagonal().iter().map(|d| 2.0 * d.ln()).sum();
+    let log_likelihood = -0.5 * (log_det + residual.dot(&s_inv_r));
+    let x = covariance_x * h.transpose() * s_inv_r;
+    log_likelihood.is_finite().then_some(Fit { log_likelihood, level, x })
+}
+
+fn grid(i: usize) -> f64 {
+    SD_LOW * (SD_HIGH / SD_LOW).powf(i as f64 / (GRID - 1) as f64)
+}
+
+/// The fused estimate (None when no grid point could be solved).
+pub fn fuse(obs: &SpeedObservation, t: &TemperatureReading) -> Option<Fused> {
+    let mut best: Option<(Fit, f64, f64)> = None;
+    for i in 0..GRID {
+        for j in 0..GRID {
+            let (sp, st) = (grid(i), grid(j));
+            if let Some(f) = fit(obs, t, sp, st) {
+                if best.as_ref().is_none_or(|(b, _, _)| f.log_likelihood > b.log_likelihood) {
+                    best = Some((f, sp, st));
+                }
+            }
+        }
+    }
+    let (f, pattern_sd, temperature_sd) = best?;
+    let residual = std::array::from_fn(|k| if t.used[k] { t.relative[k] - f.x[k] - f.level } else { 0.0 });
+    Some(Fused { work: std::array::from_fn(|k| f.x[k]), pattern_sd, temperature_sd, residual })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::speed_stage::Signature;
+
+    /// A signature that sees a pattern's half of the space well (as the low half orders do)
+    /// and the rest not at all.
+    fn half_seeing() -> Signature {
+        Signature::from_fn(|r, k| {
+            let m = (r / 2 * 2 + 1) as f64;
+            let phase = m * k as f64 * std::f64::consts::PI / CYLINDERS as f64;
+            1e-3 * if r % 2 == 0 { phase.cos() } else { -phase.sin() }
+        })
+    }
+
+    fn reading(relative: [f64; CYLINDERS]) -> TemperatureReading {
+        TemperatureReading { relative, used: [true; CYLINDERS], weight: [1.0; CYLINDERS] }
+    }
+
+    fn pattern(seed: u64, sd: f64) -> [f64; CYLINDERS] {
+        // a fixed pseudo-random centred pattern
+        let mut state = seed;
+        let mut out = [0.0; CYLINDERS];
+        for v in out.iter_mut() {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            *v = ((state >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * sd * 12f64.sqrt();
+        }
+        let mean = out.iter().sum::<f64>() / CYLINDERS as f64;
+        out.map(|v| v - mean)
+    }
+
+    fn observation(x: &[f64; CYLINDERS]) -> SpeedObservation {
+        let a = half_seeing();
+        let deviation = a * Work::from_column_slice(x);
+        SpeedObservation {
+            signature: a,
+            deviation,
+            covariance: SMatrix::identity() * 1e-12,
+            signature_noise: SVector::zeros(),
+        }
+    }
+
+    fn rms(v: &[f64]) -> f64 {
+        (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt()
+    }
+
+    /// A flow-like engine: the temperatures tell the truth, the speed agrees; the estimate is
+    /// the pattern.
+    #[test]
+    fn true_temperatures_are_trusted() {
+        let x = pattern(1, 0.02);
+        let fused = fuse(&observation(&x), &reading(x)).expect("fit");
+        let error: Vec<f64> = (0..CYLINDERS).map(|k| fused.work[k] - x[k]).collect();
+        assert!(rms(&error) < 0.1 * rms(&x), "{} of {}", rms(&error), rms(&x));
+    }
+
+    /// A bias-like engine: uniform work, temperatures biased by 2 %: the speed sees nothing, so
+    /// the temperatures lose their weight and the estimate stays far below the bias.
+    #[test]
+    fn biased_temperatures_on_a_uniform_engine_are_not_followed() {
+        let bias = pattern(2, 0.02);
+        let fused = fuse(&observation(&[0.0; CYLINDERS]), &reading(bias)).expect("fit");
+        assert!(rms(&fused.work) < 0.3 * rms(&bias), "{} of {}", rms(&fused.work), rms(&bias));
+        assert!(fused.temperature_sd > 0.01, "{}", fused.temperature_sd);
+    }
+
+    /// A reading whose cylinder's work the speed contradicts leaves a residual of its size.
+    #[test]
+    fn a_gross_bias_shows_in_its_residual() {
+        let x = pattern(3, 0.02);
+        let mut t = x;
+        t[7] += 0.06;
+        let fused = fuse(&observation(&x), &reading(t)).expect("fit");
+        let worst = (0..CYLINDERS).max_by(|&a, &b| fused.residual[a].abs().total_cmp(&fused.residual[b].abs()));
+        assert_eq!(worst, Some(7));
+        assert!(fused.residual[7] > 0.02, "{}", fused.residual[7]);
+    }
+}
