@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{23b3b34e-ded0-859a-f4a7-9545a98490c7}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{6c7f8da8-e1b0-dd73-3ad4-ec292a8df642}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -959,7 +959,49 @@
     <ScalarVariable name="pressure_dead_band" valueReference="299" description="Relative IMEP deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.0002"/>
     </ScalarVariable>
-    <ScalarVariable name="task_period" valueReference="300" description="Period of the controller&apos;s base task, as an engine-control unit&apos;s 1 ms task: governor, injection map, rail control, exhaust-temperature analysis, misfire handling and compensation run at the first communication point at or after each period (at every point when the communication step is longer), while crank speed and angle are sampled at every communication point. 0: the task runs at every communication point" causality="parameter" variability="fixed">
+    <ScalarVariable name="pressure_compression_ratio" valueReference="300" description="Nominal compression ratio of the cylinder volume the pressure loop fits the compression polytrope on" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="5.0" max="30.0" start="15.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_peg_window" valueReference="301" description="Half width about BDC before compression in which each pressure sensor is pegged against boost_pressure" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="0.0" max="0.7853981633974483" start="0.17453292519943295"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_fit_start" valueReference="302" description="Start of the compression window of the polytropic TDC and gain fit, before TDC (after inlet closing)" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="0.17453292519943295" max="3.141592653589793" start="2.443460952792061"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_fit_end" valueReference="303" description="End of the compression window of the polytropic fit, before TDC (before the pilot injection)" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="1.5707963267948966" start="0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_timing_gain" valueReference="304" description="Fraction of each cylinder&apos;s CA50 deviation from the mean corrected per pressure-loop step by its injection-timing trim (0: no trims)" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="2.0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_max_trim" valueReference="305" description="Largest injection-timing trim of a cylinder (all its pulses) the pressure loop applies" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="0.0" max="0.17453292519943295" start="0.03490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_phasing_scale" valueReference="306" description="Standard deviation of CA50 the pressure loop&apos;s uniformity measure counts as much as 1 % CV of IMEP" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="1.7453292519943296e-5" max="1.7453292519943295" start="0.017453292519943295"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_condition_limit" valueReference="307" description="Largest condition number of a cylinder&apos;s scaled normal equations at which its polytropic fit is used" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="1.0" max="1000000000000000.0" start="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_correction" valueReference="308" description="Share of each cylinder&apos;s TDC shift from the compression fit (less the cylinders&apos; mean) the pressure loop corrects its IMEP and CA50 by" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_correction" valueReference="309" description="Share of each pressure sensor&apos;s relative gain error from the compression fit the pressure loop corrects its IMEP by" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_cut_cycles" valueReference="310" description="Motored cycles of each cylinder&apos;s cut-out (in turn, once the pressure loop starts, its fuel shared by the others), from which its TDC and sensor gain are fitted (0: from the firing compression stroke instead)" causality="parameter" variability="tunable">
+      <Integer min="0" max="100" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_cut_spacing" valueReference="311" description="Time between the pressure loop&apos;s cylinder cut-outs (the exhaust thermocouples recover, so no misfire is flagged)" causality="parameter" variability="tunable">
+      <Real unit="s" displayUnit="ms" min="0.0" max="3600.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_motored_window" valueReference="312" description="Half width about TDC of the window of the polytropic fit of a cut-out cylinder&apos;s motored cycles" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="0.17453292519943295" max="2.443460952792061" start="1.7453292519943295"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_detrend" valueReference="313" description="Take the linear trend along the banks out of the pressure sensors&apos; relative gains (the receiver pressure drop reads as one; so does part of a random gain spread)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="task_period" valueReference="314" description="Period of the controller&apos;s base task, as an engine-control unit&apos;s 1 ms task: governor, injection map, rail control, exhaust-temperature analysis, misfire handling and compensation run at the first communication point at or after each period (at every point when the communication step is longer), while crank speed and angle are sampled at every communication point. 0: the task runs at every communication point" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="0.0" max="0.1" start="0.001"/>
     </ScalarVariable>
   </ModelVariables>

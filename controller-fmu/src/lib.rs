@@ -10,6 +10,7 @@ pub mod governor;
 pub mod injection_map;
 pub mod misfire;
 pub mod model;
+pub mod pressure_analysis;
 pub mod pressure_loop;
 pub mod rail_control;
 pub mod speed_analysis;

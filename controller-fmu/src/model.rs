@@ -19,9 +19,9 @@ use crate::fuel_compensation::{temperature_error, CompensationSettings, FuelComp
 use crate::governor::{Governor, GovernorInputs, GovernorSettings, Phase};
 use crate::injection_map::{map_point, pulse_spectrum, rail_setpoint, MapSettings};
 use crate::misfire::MisfireDetection;
-use crate::pressure_loop::{Geometry, ImepMeter};
+use crate::pressure_loop::{PressureLoop, PressureSettings};
 use crate::rail_control::RailControl;
-use crate::speed_analysis::{coefficient_of_variation, SpeedAnalysis};
+use crate::speed_analysis::SpeedAnalysis;
 use crate::synchronous_speed::SynchronousSpeed;
 use crate::table::interpolate;
 
@@ -36,8 +36,7 @@ pub struct ControllerModel {
     sensors: SensorCheck,
     misfire: MisfireDetection,
     exhaust_loop: FuelCompensation,
-    pressure_loop: FuelCompensation,
-    imep: ImepMeter,
+    pressure_loop: PressureLoop,
     /// time the engine began running under the governor (NaN while it is not)
     running_since: f64,
     /// speed non-uniformity has left its band once: compensation may run
@@ -63,8 +62,7 @@ impl Default for ControllerModel {
             sensors: SensorCheck::default(),
             misfire: MisfireDetection::default(),
             exhaust_loop: FuelCompensation::default(),
-            pressure_loop: FuelCompensation::default(),
-            imep: ImepMeter::default(),
+            pressure_loop: PressureLoop::default(),
             running_since: f64::NAN,
             compensation_started: false,
             last_task: f64::NAN,
@@ -175,10 +173,12 @@ impl ControllerModel {
         let mut soi = [[0.0; CYLINDERS]; 3];
         let mut duration = [[0.0; CYLINDERS]; 3];
         let point = map_point(&map, governed.fuel, rail_pressure, boost);
+        // the pressure loop's start-of-injection trims shift all pulses of a cylinder
+        let trim = if v.integer(p.strategy) == 2 { self.pressure_loop.trim } else { [0.0; CYLINDERS] };
         for k in 0..CYLINDERS {
             let spectrum = pulse_spectrum(&map, &point, governed.fuel * ratio[k]);
             for i in 0..3 {
-                soi[i][k] = spectrum.soi[i];
+                soi[i][k] = spectrum.soi[i] + trim[k];
                 duration[i][k] = spectrum.duration[i];
             }
         }
@@ -307,39 +307,22 @@ impl ControllerModel {
                 self.exhaust_loop.ratio
             }
             2 => {
-                let s = compensation_settings(v, p, v.real(q.pressure_interval), v.real(q.pressure_gain));
-                self.pressure_loop.shield(&active, &s);
-                let geometry = Geometry {
-                    bore: v.real(p.bore),
-                    stroke: v.real(p.stroke),
-                    rod_ratio: v.real(p.connecting_rod_ratio),
-                };
-                self.imep.sample(v.real(p.crank_angle), v.reals(p.cylinder_pressure), &geometry);
-                if self.pressure_loop.due(time, valid && steady, &s) {
-                    let means = self.imep.take_means();
-                    let counted: [bool; CYLINDERS] = std::array::from_fn(|k| active[k] && means[k].is_some());
-                    let values: [f64; CYLINDERS] = std::array::from_fn(|k| means[k].unwrap_or(0.0));
-                    let n = counted.iter().filter(|&&c| c).count();
-                    if n >= 2 {
-                        let mean = (0..CYLINDERS).filter(|&k| counted[k]).map(|k| values[k]).sum::<f64>() / n as f64;
-                        let dead_band = v.real(q.pressure_dead_band);
-                        let error: [f64; CYLINDERS] = std::array::from_fn(|k| {
-                            let relative = if counted[k] && mean.abs() > 1.0 { (values[k] - mean) / mean } else { 0.0 };
-                            if relative.abs() > dead_band {
-                                relative
-                            } else {
-                                0.0
-                            }
-                        });
-                        if error.iter().any(|&e| e != 0.0) {
-                            let spread = coefficient_of_variation(&values, &counted);
-                            self.pressure_loop.step(&error, spread, &counted, &active, &s);
-                        }
-                    }
-                } else if !(valid && steady) {
-                    self.imep.take_means();
+                let s = PressureSettings::from_values(v, p);
+                let report = self.pressure_loop.update(time, valid && steady, &active, &s);
+                if let Some(r) = report.filter(|_| log.wants(Status::Ok, "logEvents")) {
+                    log.info(
+                        "logEvents",
+                        &format!(
+                            "t = {time:.3} s: pressure loop: CV of IMEP {:.3} %, CA50 SD {:.3} deg, {} fits, condition {:.1e}{}",
+                            100.0 * r.cv,
+                            r.ca50_spread.to_degrees(),
+                            r.fitted,
+                            r.condition,
+                            if r.backed_off { "; counter ran out, best ratios and trims held" } else { "" }
+                        ),
+                    );
                 }
-                self.pressure_loop.ratio
+                self.pressure_loop.command_ratio()
             }
             _ => [1.0; CYLINDERS],
         };
@@ -397,6 +380,15 @@ impl Model for ControllerModel {
         } else {
             speed
         };
+        // the pressure traces at every point, as the speed: 0.9° apart at 1e-4 s and rated
+        if values.integer(p.strategy) == 2 {
+            self.pressure_loop.sample(
+                values.real(p.crank_angle),
+                values.reals(p.cylinder_pressure),
+                values.real(p.boost_pressure),
+                values.real(p.parameters.pressure_peg_window),
+            );
+        }
         // the base task runs at the first point at or after a period since its last run, over
         // the time since then
         let since_last = now - self.last_task;

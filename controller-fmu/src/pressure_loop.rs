@@ -1,13 +1,34 @@
-//! Cylinder-pressure loop, the paper's baseline (`strategy` = 2): each cylinder's IMEP from its
-//! pressure sensor and the crank angle, ∮ p dV over the cylinder's cycle with the nominal
-//! slider-crank geometry (trapezoidal rule on the controller's samples), averaged over the
-//! cycles between adjustments and equalized by the same bounded, centred steps as the
-//! exhaust-temperature loop.
+//! Cylinder-pressure loop (`strategy` = 2) as production pressure-based control does it: each
+//! sensor is calibrated once the loop starts by cutting its cylinder out for
+//! `pressure_cut_cycles` motored cycles (in turn, its fuel shared by the others): a polytrope
+//! fitted about TDC to the motored cycles gives the piston's TDC against the ECU's angle and,
+//! pegged against the boost pressure, the sensor's gain relative to the others
+//! (`pressure_analysis`). From every interval's mean traces, corrected by them, each cylinder's
+//! IMEP is balanced by fuel ratios (the bounded, centred steps of `fuel_compensation`) and its
+//! CA50 (pressure ratio against the compression polytrope) by a trim of its start of injection.
+//! The loop keeps the best ratios and trims by its own measure and returns to them when the
+//! compensation counter runs out.
+//!
+//! Why cut-outs: on the firing cycle the fit must end before the pilot, and on that window the
+//! TDC shift is nearly collinear with the amplitude (and the exponent), so the ring's tooth errors
+//! in the sample angles (phase-locked at a 1 ms step) come out as TDC errors of 0.1–0.3°. With
+//! `pressure_cut_cycles` 0 the loop falls back on that compression fit.
+//!
+//! `ImepMeter` is the paper's baseline: ∮ p dV of the raw reading on the nominal angle.
 
 use serde::{Deserialize, Serialize};
+use signals::controller::ControllerPorts;
 use signals::cylinders::{firing_position, CYLINDERS};
+use signals::Values;
 
-const CYCLE: f64 = 4.0 * std::f64::consts::PI;
+use crate::fuel_compensation::{equalize, CompensationSettings};
+use crate::pressure_analysis::{
+    ca50, firing_angle, fit_polytrope, fit_polytrope_on, imep, AnalysisSettings, Polytrope, TraceAccumulator,
+};
+use crate::speed_analysis::coefficient_of_variation;
+
+const PI: f64 = std::f64::consts::PI;
+const CYCLE: f64 = 4.0 * PI;
 /// Each cylinder's cycle is closed at BDC before compression (its own angle 540°).
 const CYCLE_BOUNDARY: f64 = 3.0 * std::f64::consts::PI;
 
@@ -102,6 +123,506 @@ impl ImepMeter {
     }
 }
 
+/// A step counts as an improvement when the loop's measure fell by at least this fraction (as
+/// for the fuel compensation's counter).
+const IMPROVEMENT: f64 = 0.05;
+/// The sensor calibration (gain, TDC) is the mean of up to this many intervals' estimates.
+const CALIBRATION_MEMORY: u32 = 8;
+/// Relative gains outside this band are taken for a failed fit, not a sensor.
+const GAIN_BAND: f64 = 0.2;
+/// Cut-outs tried per cylinder before its calibration is given up.
+const CUT_TRIES: u32 = 3;
+
+#[derive(Debug, Clone, Copy)]
+pub struct PressureSettings {
+    pub compensation: CompensationSettings,
+    /// relative IMEP deviation below which a ratio is not moved
+    pub dead_band: f64,
+    pub analysis: AnalysisSettings,
+    /// half width about BDC of the pegging window, rad
+    pub peg_window: f64,
+    /// fraction of a CA50 deviation corrected per step
+    pub timing_gain: f64,
+    /// largest injection-timing trim, rad
+    pub max_trim: f64,
+    /// CA50 standard deviation worth 1 % CV of IMEP in the loop's measure, rad
+    pub phasing_scale: f64,
+    /// fits with a worse conditioned normal matrix are not used
+    pub condition_limit: f64,
+    /// share of the fitted TDC differences and of the relative gains the loop uses
+    pub tdc_correction: f64,
+    pub gain_correction: f64,
+    /// motored cycles per cut-out (0: no cut-out calibration)
+    pub cut_cycles: u32,
+    /// time between cut-outs, s
+    pub cut_spacing: f64,
+    /// half width of the motored fit's window about TDC, rad
+    pub motored_window: f64,
+    /// take the trend along the banks out of the relative gains
+    pub gain_detrend: bool,
+}
+
+impl PressureSettings {
+    pub fn from_values(v: &Values, p: &ControllerPorts) -> PressureSettings {
+        let q = &p.parameters;
+        PressureSettings {
+            compensation: CompensationSettings {
+                interval: v.real(q.pressure_interval),
+                gain: v.real(q.pressure_gain),
+                max_step: v.real(q.compensation_max_step),
+                max_deviation: v.real(q.compensation_max_deviation),
+                limit: v.integer(q.compensation_limit),
+            },
+            dead_band: v.real(q.pressure_dead_band),
+            analysis: AnalysisSettings {
+                geometry: Geometry {
+                    bore: v.real(p.bore),
+                    stroke: v.real(p.stroke),
+                    rod_ratio: v.real(p.connecting_rod_ratio),
+                },
+                compression_ratio: v.real(q.pressure_compression_ratio),
+                fit_start: -v.real(q.pressure_fit_start),
+                fit_end: -v.real(q.pressure_fit_end),
+            },
+            peg_window: v.real(q.pressure_peg_window),
+            timing_gain: v.real(q.pressure_timing_gain),
+            max_trim: v.real(q.pressure_max_trim),
+            phasing_scale: v.real(q.pressure_phasing_scale),
+            condition_limit: v.real(q.pressure_condition_limit),
+            tdc_correction: v.real(q.pressure_tdc_correction),
+            gain_correction: v.real(q.pressure_gain_correction),
+            cut_cycles: v.integer(q.pressure_cut_cycles).max(0) as u32,
+            cut_spacing: v.real(q.pressure_cut_spacing),
+            motored_window: v.real(q.pressure_motored_window),
+            gain_detrend: v.boolean(q.pressure_gain_detrend),
+        }
+    }
+}
+
+/// What one step of the loop saw, for the log.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PressureReport {
+    /// CV of the corrected IMEP estimates
+    pub cv: f64,
+    /// standard deviation of the CA50 estimates, rad
+    pub ca50_spread: f64,
+    /// cylinders with a usable compression fit
+    pub fitted: usize,
+    /// worst condition number of the fits the calibration used (scaled normal equations)
+    pub condition: f64,
+    /// the counter ran out: the best ratios and trims are back and held
+    pub backed_off: bool,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct PressureLoop {
+    trace: TraceAccumulator,
+    collecting: bool,
+    /// fuel ratios on the base quantity
+    pub ratio: [f64; CYLINDERS],
+    /// start-of-injection trims, rad (positive: earlier), added to every pulse
+    pub trim: [f64; CYLINDERS],
+    /// each sensor's gain relative to the mean of the sensors
+    pub gain: [f64; CYLINDERS],
+    /// each cylinder's fitted TDC on the nominal angle (common bias included), rad
+    pub shift: [f64; CYLINDERS],
+    calibrated: [u32; CYLINDERS],
+    next_step: f64,
+    best_measure: f64,
+    best_ratio: [f64; CYLINDERS],
+    best_trim: [f64; CYLINDERS],
+    reference: f64,
+    without_improvement: i32,
+    /// the counter ran out: the best state is held
+    pub frozen: bool,
+    /// cut-out calibration: the cylinder cut now, its BDC crossings since, its motored trace
+    cut: Option<usize>,
+    cut_cycles: u32,
+    cut_crossings: u32,
+    cut_angle: f64,
+    next_cut: f64,
+    motored: TraceAccumulator,
+    /// each cylinder's fit of its motored cycles
+    pub motored_fit: [Option<Polytrope>; CYLINDERS],
+    motored_boost: [f64; CYLINDERS],
+    cut_tries: [u32; CYLINDERS],
+}
+
+impl Default for PressureLoop {
+    fn default() -> Self {
+        PressureLoop {
+            trace: TraceAccumulator::default(),
+            collecting: false,
+            ratio: [1.0; CYLINDERS],
+            trim: [0.0; CYLINDERS],
+            gain: [1.0; CYLINDERS],
+            shift: [0.0; CYLINDERS],
+            calibrated: [0; CYLINDERS],
+            next_step: f64::NAN,
+            best_measure: f64::INFINITY,
+            best_ratio: [1.0; CYLINDERS],
+            best_trim: [0.0; CYLINDERS],
+            reference: f64::INFINITY,
+            without_improvement: 0,
+            frozen: false,
+            cut: None,
+            cut_cycles: 0,
+            cut_crossings: 0,
+            cut_angle: f64::NAN,
+            next_cut: f64::NAN,
+            motored: TraceAccumulator::default(),
+            motored_fit: [None; CYLINDERS],
+            motored_boost: [0.0; CYLINDERS],
+            cut_tries: [0; CYLINDERS],
+        }
+    }
+}
+
+/// The receiver's pressure falls along the banks (the flywheel-end cylinders trap less), which
+/// reads as a gain trend along the bank: the trend in the bank position (A1..A10 and B1..B10
+/// alike) is taken out of the relative gains; random sensor gains lose one degree of freedom of
+/// twenty.
+fn detrend(gain: &mut [f64; CYLINDERS], used: &[bool; CYLINDERS]) {
+    let half = CYLINDERS / 2;
+    let position = |k: usize| (k % half) as f64;
+    let n = used.iter().filter(|&&u| u).count() as f64;
+    if n < 3.0 {
+        return;
+    }
+    let (mut sx, mut sy) = (0.0, 0.0);
+    for k in (0..CYLINDERS).filter(|&k| used[k]) {
+        sx += position(k);
+        sy += gain[k];
+    }
+    let (mx, my) = (sx / n, sy / n);
+    let (mut sxx, mut sxy) = (0.0, 0.0);
+    for k in (0..CYLINDERS).filter(|&k| used[k]) {
+        sxx += (position(k) - mx).powi(2);
+        sxy += (position(k) - mx) * (gain[k] - my);
+    }
+    if sxx > 0.0 {
+        let slope = sxy / sxx;
+        for k in (0..CYLINDERS).filter(|&k| used[k]) {
+            gain[k] -= slope * (position(k) - mx);
+        }
+    }
+}
+
+fn median(mut values: Vec<f64>) -> Option<f64> {
+    values.sort_by(f64::total_cmp);
+    let n = values.len();
+    (n > 0).then(|| if n % 2 == 1 { values[n / 2] } else { 0.5 * (values[n / 2 - 1] + values[n / 2]) })
+}
+
+fn mean_of(values: &[f64; CYLINDERS], used: &[bool; CYLINDERS]) -> Option<f64> {
+    let n = used.iter().filter(|&&u| u).count();
+    (n > 0).then(|| (0..CYLINDERS).filter(|&k| used[k]).map(|k| values[k]).sum::<f64>() / n as f64)
+}
+
+impl PressureLoop {
+    /// One sample of every cylinder's pressure (at each communication point: the finer the
+    /// better for the fit and the integrals).
+    pub fn sample(&mut self, crank_angle: f64, pressures: &[f64], boost: f64, peg_window: f64) {
+        if self.collecting {
+            self.trace.sample(crank_angle, pressures, boost, peg_window);
+        }
+        if let Some(k) = self.cut {
+            // cycles from BDC before compression: the first after the cut has no injection
+            let phi = firing_angle(crank_angle, k);
+            if self.cut_angle < -PI && phi >= -PI && phi - self.cut_angle < PI {
+                self.cut_crossings += 1;
+            }
+            self.cut_angle = phi;
+            if self.cut_crossings >= 1 && self.cut_crossings <= self.cut_cycles {
+                if let Some(&p) = pressures.get(k) {
+                    self.motored.sample_one(k, crank_angle, p, boost, peg_window);
+                }
+            }
+        }
+    }
+
+    /// The fuel ratios to command: `ratio`, with the cylinder being cut out at 0 and its fuel
+    /// shared by the others, so that the governor sees no change of torque.
+    pub fn command_ratio(&self) -> [f64; CYLINDERS] {
+        let mut ratio = self.ratio;
+        if let Some(k) = self.cut {
+            let total: f64 = ratio.iter().sum();
+            let rest = total - ratio[k];
+            ratio[k] = 0.0;
+            if rest > 0.0 {
+                ratio = ratio.map(|r| r * total / rest);
+            }
+        }
+        ratio
+    }
+
+    /// Whether every active cylinder has had its cut-out (a fit, or three tries).
+    fn cut_out_done(&self, active: &[bool; CYLINDERS]) -> bool {
+        (0..CYLINDERS).all(|k| !active[k] || self.motored_fit[k].is_some() || self.cut_tries[k] >= CUT_TRIES)
+    }
+
+    /// The cut-out calibration, one cylinder at a time: `cut_cycles` motored cycles each, fitted
+    /// about TDC for its TDC and its sensor's gain (relative to the mean of the sensors).
+    fn cut_out(&mut self, time: f64, active: &[bool; CYLINDERS], s: &PressureSettings) {
+        match self.cut {
+            Some(k) if self.cut_crossings > self.cut_cycles => {
+                let trace = self.motored.trace(k);
+                let window = (-s.motored_window, s.motored_window);
+                self.motored_fit[k] = self
+                    .motored
+                    .peg(k)
+                    .and_then(|(base, _)| fit_polytrope_on(&trace, base, None, None, window, &s.analysis))
+                    .filter(|f| f.condition <= s.condition_limit);
+                self.motored_boost[k] = self.motored.peg(k).map_or(0.0, |(_, boost)| boost);
+                self.cut_tries[k] += 1;
+                self.cut = None;
+                self.next_cut = time + s.cut_spacing;
+                if self.cut_out_done(active) {
+                    self.calibrate_from_cut_outs(active, s);
+                }
+            }
+            Some(_) => {}
+            None if self.next_cut.is_nan() => self.next_cut = time + s.cut_spacing,
+            None if time + 1e-12 >= self.next_cut => {
+                let next = (0..CYLINDERS)
+                    .find(|&k| active[k] && self.motored_fit[k].is_none() && self.cut_tries[k] < CUT_TRIES);
+                if let Some(k) = next {
+                    self.cut = Some(k);
+                    self.cut_cycles = s.cut_cycles;
+                    self.cut_crossings = 0;
+                    self.cut_angle = f64::NAN;
+                }
+            }
+            None => {}
+        }
+    }
+
+    fn calibrate_from_cut_outs(&mut self, active: &[bool; CYLINDERS], s: &PressureSettings) {
+        let tdc = 0.0;
+        // per unit of the boost pressure at its cut-out: the cut-outs follow one another over
+        // half a minute, in which the boost may still drift
+        let rises: [f64; CYLINDERS] = std::array::from_fn(|k| {
+            let boost = self.motored_boost[k];
+            match self.motored_fit[k] {
+                Some(f) if active[k] && boost > 0.0 => f.rise_to(&s.analysis, tdc) / boost,
+                _ => 0.0,
+            }
+        });
+        let used: [bool; CYLINDERS] = std::array::from_fn(|k| rises[k] > 0.0);
+        let Some(mean) = mean_of(&rises, &used).filter(|_| used.iter().filter(|&&u| u).count() >= 2) else {
+            return;
+        };
+        for k in (0..CYLINDERS).filter(|&k| used[k]) {
+            let gain = rises[k] / mean;
+            if let (Some(fit), true) = (self.motored_fit[k], (gain - 1.0).abs() < GAIN_BAND) {
+                self.gain[k] = gain;
+                self.shift[k] = fit.shift;
+                self.calibrated[k] = CALIBRATION_MEMORY;
+            }
+        }
+        if s.gain_detrend {
+            detrend(&mut self.gain, &used);
+        }
+    }
+
+    /// The base task's part: shields inactive cylinders and, every interval while `running`,
+    /// analyses the traces and steps ratios and trims. Returns a report when it stepped.
+    pub fn update(
+        &mut self,
+        time: f64,
+        running: bool,
+        active: &[bool; CYLINDERS],
+        s: &PressureSettings,
+    ) -> Option<PressureReport> {
+        if (0..CYLINDERS).any(|k| !active[k] && (self.ratio[k] != 0.0 || self.trim[k] != 0.0)) {
+            equalize(&mut self.ratio, &[0.0; CYLINDERS], &[true; CYLINDERS], active, &s.compensation);
+            self.centre_trims(active, s.max_trim);
+        }
+        if !running || self.frozen {
+            self.next_step = f64::NAN;
+            self.cut = None;
+            self.next_cut = f64::NAN;
+            if self.collecting {
+                self.trace.clear();
+                self.collecting = false;
+            }
+            return None;
+        }
+        if s.cut_cycles > 0 && !self.cut_out_done(active) {
+            self.cut_out(time, active, s);
+            self.next_step = f64::NAN;
+            if self.collecting {
+                self.trace.clear();
+                self.collecting = false;
+            }
+            return None;
+        }
+        if self.next_step.is_nan() {
+            self.next_step = time + s.compensation.interval;
+            self.trace.clear();
+            self.collecting = true;
+            return None;
+        }
+        if time + 1e-12 < self.next_step {
+            return None;
+        }
+        self.next_step = time + s.compensation.interval;
+        let report = self.step(active, s);
+        self.trace.clear();
+        report
+    }
+
+    fn centre_trims(&mut self, active: &[bool; CYLINDERS], max_trim: f64) {
+        let mean = mean_of(&self.trim, active).unwrap_or(0.0);
+        for (trim, &on) in self.trim.iter_mut().zip(active) {
+            *trim = if on { (*trim - mean).clamp(-max_trim, max_trim) } else { 0.0 };
+        }
+    }
+
+    /// Each cylinder's compression fit and the gains relative to the mean of the sensors the
+    /// fits give.
+    fn fits(
+        &self,
+        traces: &[Vec<crate::pressure_analysis::Point>],
+        active: &[bool; CYLINDERS],
+        s: &PressureSettings,
+    ) -> ([Option<Polytrope>; CYLINDERS], [Option<f64>; CYLINDERS]) {
+        // the exponent is the cylinders' median, then held for each: heat loss differs little
+        // between cylinders, while n and δ trade against each other on the window
+        let free: Vec<f64> = (0..CYLINDERS)
+            .filter(|&k| active[k])
+            .filter_map(|k| fit_polytrope(&traces[k], self.trace.peg(k)?.0, None, &s.analysis))
+            .map(|f| f.exponent)
+            .collect();
+        let exponent = median(free);
+        let fits: [Option<Polytrope>; CYLINDERS] = std::array::from_fn(|k| {
+            let (p, _) = self.trace.peg(k)?;
+            if !active[k] {
+                return None;
+            }
+            fit_polytrope(&traces[k], p, Some(exponent?), &s.analysis).filter(|f| f.condition <= s.condition_limit)
+        });
+        let rises: [f64; CYLINDERS] = std::array::from_fn(|k| fits[k].map_or(0.0, |f| f.rise(&s.analysis)));
+        let used: [bool; CYLINDERS] = std::array::from_fn(|k| fits[k].is_some() && rises[k] > 0.0);
+        let mean = if used.iter().filter(|&&u| u).count() >= 2 { mean_of(&rises, &used) } else { None };
+        let gains = std::array::from_fn(|k| {
+            let g = rises[k] / mean?;
+            (used[k] && (g - 1.0).abs() < GAIN_BAND).then_some(g)
+        });
+        (fits, gains)
+    }
+
+    fn step(&mut self, active: &[bool; CYLINDERS], s: &PressureSettings) -> Option<PressureReport> {
+        let g = &s.analysis.geometry;
+        let traces: Vec<Vec<crate::pressure_analysis::Point>> = (0..CYLINDERS).map(|k| self.trace.trace(k)).collect();
+        let from_cut_outs = s.cut_cycles > 0;
+        let (fits, gains) = if from_cut_outs {
+            // calibrated on the motored cycles: this interval's compression stroke gives only
+            // the amplitude of the motored curve for the pressure ratio
+            let fits = std::array::from_fn(|k| {
+                let motored = self.motored_fit[k].filter(|_| active[k])?;
+                let (base, _) = self.trace.peg(k)?;
+                let window = (s.analysis.fit_start, s.analysis.fit_end);
+                fit_polytrope_on(&traces[k], base, Some(motored.exponent), Some(motored.shift), window, &s.analysis)
+            });
+            (fits, [None; CYLINDERS])
+        } else {
+            self.fits(&traces, active, s)
+        };
+        for k in 0..CYLINDERS {
+            if let (Some(fit), Some(gain)) = (fits[k], gains[k]) {
+                let n = (self.calibrated[k] + 1).min(CALIBRATION_MEMORY);
+                self.calibrated[k] = n;
+                self.gain[k] += (gain - self.gain[k]) / n as f64;
+                self.shift[k] += (fit.shift - self.shift[k]) / n as f64;
+            }
+        }
+        let calibrated: [bool; CYLINDERS] = std::array::from_fn(|k| active[k] && self.calibrated[k] > 0);
+        // only the differences between the cylinders' TDCs are known
+        let common = mean_of(&self.shift, &calibrated).unwrap_or(0.0);
+        // the ring's tooth errors sit in the sample angles, so the fitted differences carry
+        // errors of their own: the loop uses a share of them (`pressure_tdc_correction`)
+        let shift: [f64; CYLINDERS] =
+            std::array::from_fn(|k| if calibrated[k] { s.tdc_correction * (self.shift[k] - common) } else { 0.0 });
+        let gain: [f64; CYLINDERS] = std::array::from_fn(|k| 1.0 + s.gain_correction * (self.gain[k] - 1.0));
+        let imeps: [Option<f64>; CYLINDERS] =
+            std::array::from_fn(|k| if active[k] { imep(&traces[k], shift[k], g).map(|w| w / gain[k]) } else { None });
+        let phasing: [Option<f64>; CYLINDERS] = std::array::from_fn(|k| {
+            let fit = fits[k]?;
+            // pegged: the reading at BDC is (1 + g)·boost + o
+            let (p, boost) = self.trace.peg(k)?;
+            let offset = p - gain[k] * boost;
+            calibrated[k].then(|| ca50(&traces[k], &fit, offset, shift[k], &s.analysis)).flatten()
+        });
+        let counted: [bool; CYLINDERS] = std::array::from_fn(|k| imeps[k].is_some());
+        if counted.iter().filter(|&&c| c).count() < 2 {
+            return None;
+        }
+        let values: [f64; CYLINDERS] = std::array::from_fn(|k| imeps[k].unwrap_or(0.0));
+        let cv = coefficient_of_variation(&values, &counted);
+        let timed: [bool; CYLINDERS] = std::array::from_fn(|k| phasing[k].is_some());
+        let angles: [f64; CYLINDERS] = std::array::from_fn(|k| phasing[k].unwrap_or(0.0));
+        let n_timed = timed.iter().filter(|&&t| t).count();
+        let mean_ca50 = mean_of(&angles, &timed).unwrap_or(0.0);
+        let ca50_spread = if n_timed >= 2 {
+            ((0..CYLINDERS).filter(|&k| timed[k]).map(|k| (angles[k] - mean_ca50).powi(2)).sum::<f64>()
+                / n_timed as f64)
+                .sqrt()
+        } else {
+            0.0
+        };
+        // the conditioning of the fits the calibration came from
+        let condition = if from_cut_outs {
+            self.motored_fit.iter().flatten().map(|f| f.condition).fold(0.0, f64::max)
+        } else {
+            fits.iter().flatten().map(|f| f.condition).fold(0.0, f64::max)
+        };
+        let fitted = fits.iter().flatten().count();
+        let mut report = PressureReport { cv, ca50_spread, fitted, condition, backed_off: false };
+
+        // the measure judges the ratios and trims in force over the interval just analysed
+        let measure = cv + 0.01 * ca50_spread / s.phasing_scale.max(1e-12);
+        if measure < self.best_measure * (1.0 - 1e-9) {
+            self.best_measure = measure;
+            self.best_ratio = self.ratio;
+            self.best_trim = self.trim;
+        }
+        if measure < self.reference * (1.0 - IMPROVEMENT) {
+            self.reference = measure;
+            self.without_improvement = 0;
+        } else {
+            self.without_improvement += 1;
+            if self.without_improvement > s.compensation.limit {
+                self.frozen = true;
+                self.ratio = self.best_ratio;
+                self.trim = self.best_trim;
+                self.centre_trims(active, s.max_trim);
+                equalize(&mut self.ratio, &[0.0; CYLINDERS], &[true; CYLINDERS], active, &s.compensation);
+                report.backed_off = true;
+                return Some(report);
+            }
+        }
+        let mean = mean_of(&values, &counted).unwrap_or(0.0);
+        let error: [f64; CYLINDERS] = std::array::from_fn(|k| {
+            let relative = if counted[k] && mean.abs() > 1.0 { (values[k] - mean) / mean } else { 0.0 };
+            if relative.abs() > s.dead_band {
+                relative
+            } else {
+                0.0
+            }
+        });
+        equalize(&mut self.ratio, &error, &counted, active, &s.compensation);
+        if s.timing_gain > 0.0 && n_timed >= 2 {
+            // a late CA50 gets an earlier start
+            for k in (0..CYLINDERS).filter(|&k| timed[k] && active[k]) {
+                self.trim[k] += s.timing_gain * (angles[k] - mean_ca50);
+            }
+            self.centre_trims(active, s.max_trim);
+        }
+        Some(report)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -133,5 +654,166 @@ mod tests {
             assert!((mean - expected).abs() < 0.02 * expected, "{k}: {mean} vs {expected}");
         }
         assert!(meter.take_means().iter().all(|m| m.is_none()));
+    }
+
+    use crate::pressure_analysis::firing_angle;
+    use crate::pressure_analysis::tests::{Cycle, DEG, SETTINGS};
+
+    fn settings() -> PressureSettings {
+        PressureSettings {
+            compensation: CompensationSettings {
+                interval: 0.32,
+                gain: 0.5,
+                max_step: 0.03,
+                max_deviation: 0.15,
+                limit: 3,
+            },
+            dead_band: 2e-4,
+            analysis: SETTINGS,
+            peg_window: 10.0 * DEG,
+            timing_gain: 0.5,
+            max_trim: 2.0 * DEG,
+            phasing_scale: DEG,
+            condition_limit: 1e8,
+            tdc_correction: 1.0,
+            gain_correction: 1.0,
+            cut_cycles: 0,
+            cut_spacing: 0.1,
+            motored_window: 100.0 * DEG,
+            gain_detrend: true,
+        }
+    }
+
+    /// Runs the loop on 9° samples (1 ms at 1500 r/min) of the same cycle in every cylinder,
+    /// read through `gain` and with the pistons `shift` late, for `seconds`.
+    fn run(
+        l: &mut PressureLoop,
+        cycle: &Cycle,
+        gain: &[f64; CYLINDERS],
+        shift: &[f64; CYLINDERS],
+        seconds: f64,
+    ) -> Vec<PressureReport> {
+        let s = settings();
+        let mut reports = Vec::new();
+        let samples = (seconds / 1e-3) as usize;
+        for i in 0..samples {
+            let crank = (0.41 * DEG + i as f64 * 9.0 * DEG).rem_euclid(CYCLE);
+            let p: [f64; CYLINDERS] = std::array::from_fn(|k| {
+                (1.0 + gain[k]) * cycle.at(firing_angle(crank, k) - shift[k]) + 0.1e5 * k as f64
+            });
+            l.sample(crank, &p, 4.5e5, s.peg_window);
+            reports.extend(l.update(i as f64 * 1e-3, true, &[true; CYLINDERS], &s));
+            assert!(l.cut.is_none() || s.cut_cycles > 0);
+        }
+        reports
+    }
+
+    #[test]
+    fn the_loop_finds_gains_and_tdc_and_leaves_equal_cylinders_alone() {
+        let cycle = Cycle::new(4.5e5, 6.0e3, -8.0 * DEG, 45.0 * DEG);
+        let mut gain = [0.0; CYLINDERS];
+        let mut shift = [0.0; CYLINDERS];
+        gain[3] = 0.03;
+        shift[7] = 0.5 * DEG;
+        let mut l = PressureLoop::default();
+        let reports = run(&mut l, &cycle, &gain, &shift, 0.7);
+        assert_eq!(reports.len(), 2, "{reports:?}");
+        let mean_gain = l.gain.iter().sum::<f64>() / CYLINDERS as f64;
+        assert!((l.gain[3] / mean_gain - 1.03 * 20.0 / 20.03).abs() < 1e-3, "{:?}", l.gain);
+        let mean_shift = l.shift.iter().sum::<f64>() / CYLINDERS as f64;
+        assert!((l.shift[7] - mean_shift - 0.5 * DEG * 19.0 / 20.0).abs() < 0.02 * DEG, "{}", l.shift[7] / DEG);
+        // the corrected estimates agree: hardly a step
+        assert!(reports[0].cv < 1e-3, "{:?}", reports[0]);
+        // within the 9° trapezoid's 0.2 % on a 0.5° shifted grid
+        assert!(l.ratio.iter().all(|r| (r - 1.0).abs() < 3e-3), "{:?}", l.ratio);
+        assert!(l.trim.iter().all(|t| t.abs() < 0.05 * DEG), "{:?}", l.trim);
+    }
+
+    #[test]
+    fn cut_outs_give_tdc_and_gains_from_motored_cycles() {
+        // each cylinder in turn runs motored while it is cut out; the fit about TDC finds its
+        // TDC and gain, here at 9° samples within 0.02° and 0.1 %
+        let firing = Cycle::new(4.5e5, 6.0e3, -8.0 * DEG, 45.0 * DEG);
+        let motored = Cycle::new(4.5e5, 0.0, -8.0 * DEG, 45.0 * DEG);
+        let gain: [f64; CYLINDERS] = std::array::from_fn(|k| 0.006 * ((k * 7) % 9) as f64 - 0.024);
+        let shift: [f64; CYLINDERS] = std::array::from_fn(|k| 0.05 * DEG * ((k * 7) % 11) as f64 - 0.25 * DEG);
+        let s = PressureSettings { cut_cycles: 3, ..settings() };
+        let mut l = PressureLoop::default();
+        let mut cut_seen = [false; CYLINDERS];
+        for i in 0..(12.0 / 1e-3) as usize {
+            let crank = (0.41 * DEG + i as f64 * 9.0 * DEG).rem_euclid(CYCLE);
+            let command = l.command_ratio();
+            let p: [f64; CYLINDERS] = std::array::from_fn(|k| {
+                let cycle = if command[k] == 0.0 { &motored } else { &firing };
+                (1.0 + gain[k]) * cycle.at(firing_angle(crank, k) - shift[k]) + 0.1e5 * k as f64
+            });
+            for k in 0..CYLINDERS {
+                cut_seen[k] |= command[k] == 0.0;
+                assert!(command.iter().filter(|&&r| r == 0.0).count() <= 1, "one cylinder at a time");
+            }
+            l.sample(crank, &p, 4.5e5, s.peg_window);
+            l.update(i as f64 * 1e-3, true, &[true; CYLINDERS], &s);
+        }
+        assert!(cut_seen.iter().all(|&c| c), "{cut_seen:?}");
+        assert!(l.cut_out_done(&[true; CYLINDERS]));
+        let mean_gain = gain.iter().map(|g| 1.0 + g).sum::<f64>() / CYLINDERS as f64;
+        // the trend along the banks is taken out of the gains (receiver pressure drop)
+        let mut expected: [f64; CYLINDERS] = std::array::from_fn(|k| (1.0 + gain[k]) / mean_gain);
+        detrend(&mut expected, &[true; CYLINDERS]);
+        let mean_shift = shift.iter().sum::<f64>() / CYLINDERS as f64;
+        let fitted_mean = l.shift.iter().sum::<f64>() / CYLINDERS as f64;
+        for k in 0..CYLINDERS {
+            assert!((l.gain[k] - expected[k]).abs() < 1e-3, "{k}: {} vs {}", l.gain[k], expected[k]);
+            let d = (l.shift[k] - fitted_mean) - (shift[k] - mean_shift);
+            assert!(d.abs() < 0.02 * DEG, "{k}: {}", d / DEG);
+            assert!(l.motored_fit[k].is_some_and(|f| f.condition < 1e3), "{:?}", l.motored_fit[k]);
+        }
+    }
+
+    #[test]
+    fn a_loop_that_does_not_improve_returns_to_its_best_state() {
+        // the synthetic cylinders do not answer the commands: cylinder 6 reads 4 % high as
+        // long as the loop runs, its steps never improve the measure
+        let cycle = Cycle::new(4.5e5, 6.0e3, -8.0 * DEG, 45.0 * DEG);
+        let plant = Cycle::new(4.5e5, 6.24e3, -8.0 * DEG, 45.0 * DEG);
+        let mut l = PressureLoop::default();
+        let s = settings();
+        let mut frozen_at = None;
+        for i in 0..(20.0 / 1e-3) as usize {
+            let crank = (0.41 * DEG + i as f64 * 9.0 * DEG).rem_euclid(CYCLE);
+            let p: [f64; CYLINDERS] = std::array::from_fn(|k| {
+                if k == 6 {
+                    plant.at(firing_angle(crank, k))
+                } else {
+                    cycle.at(firing_angle(crank, k))
+                }
+            });
+            l.sample(crank, &p, 4.5e5, s.peg_window);
+            if let Some(r) = l.update(i as f64 * 1e-3, true, &[true; CYLINDERS], &s) {
+                if r.backed_off {
+                    frozen_at = Some(i);
+                    break;
+                }
+                assert!(l.ratio[6] < 1.0, "the loop steps cylinder 6 down");
+            }
+        }
+        assert!(frozen_at.is_some() && l.frozen);
+        // the best measure was the first interval's, with ratio 1 everywhere
+        assert!(l.ratio.iter().all(|&r| (r - 1.0).abs() < 1e-12), "{:?}", l.ratio);
+        assert!(l.trim.iter().all(|&t| t.abs() < 1e-12));
+        assert!(l.update(100.0, true, &[true; CYLINDERS], &s).is_none());
+    }
+
+    #[test]
+    fn a_shielded_cylinder_gets_no_fuel_and_no_trim() {
+        let mut l = PressureLoop { trim: [0.01; CYLINDERS], ..PressureLoop::default() };
+        l.trim[0] = 0.02;
+        let mut active = [true; CYLINDERS];
+        active[4] = false;
+        assert!(l.update(0.0, false, &active, &settings()).is_none());
+        assert_eq!(l.ratio[4], 0.0);
+        assert_eq!(l.trim[4], 0.0);
+        assert!((l.ratio.iter().sum::<f64>() - 19.0).abs() < 1e-9);
+        assert!(l.trim.iter().sum::<f64>().abs() < 1e-12);
     }
 }

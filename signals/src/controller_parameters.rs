@@ -234,6 +234,104 @@ pub const PRESSURE_DEAD_BAND: Signal =
     Signal::real("pressure_dead_band", ONE, 2e-4, "Relative IMEP deviation below which a cylinder is not compensated")
         .range(0.0, 1.0);
 
+// ---- cylinder-pressure loop: trace analysis and timing (strategy 2) ---------------------------
+
+pub const PRESSURE_COMPRESSION_RATIO: Signal = Signal::real(
+    "pressure_compression_ratio",
+    ONE,
+    15.0,
+    "Nominal compression ratio of the cylinder volume the pressure loop fits the compression polytrope on",
+)
+.range(5.0, 30.0);
+pub const PRESSURE_PEG_WINDOW: Signal = Signal::real(
+    "pressure_peg_window",
+    RADIAN,
+    10.0 * DEG,
+    "Half width about BDC before compression in which each pressure sensor is pegged against boost_pressure",
+)
+.range(0.0, 45.0 * DEG);
+pub const PRESSURE_FIT_START: Signal = Signal::real(
+    "pressure_fit_start",
+    RADIAN,
+    140.0 * DEG,
+    "Start of the compression window of the polytropic TDC and gain fit, before TDC (after inlet closing)",
+)
+.range(10.0 * DEG, 180.0 * DEG);
+pub const PRESSURE_FIT_END: Signal = Signal::real(
+    "pressure_fit_end",
+    RADIAN,
+    25.0 * DEG,
+    "End of the compression window of the polytropic fit, before TDC (before the pilot injection)",
+)
+.range(5.0 * DEG, 90.0 * DEG);
+pub const PRESSURE_TIMING_GAIN: Signal = Signal::real(
+    "pressure_timing_gain",
+    ONE,
+    0.5,
+    "Fraction of each cylinder's CA50 deviation from the mean corrected per pressure-loop step by its injection-timing trim (0: no trims)",
+)
+.range(0.0, 2.0);
+pub const PRESSURE_MAX_TRIM: Signal = Signal::real(
+    "pressure_max_trim",
+    RADIAN,
+    2.0 * DEG,
+    "Largest injection-timing trim of a cylinder (all its pulses) the pressure loop applies",
+)
+.range(0.0, 10.0 * DEG);
+pub const PRESSURE_PHASING_SCALE: Signal = Signal::real(
+    "pressure_phasing_scale",
+    RADIAN,
+    1.0 * DEG,
+    "Standard deviation of CA50 the pressure loop's uniformity measure counts as much as 1 % CV of IMEP",
+)
+.range(1e-3 * DEG, 100.0 * DEG);
+pub const PRESSURE_CONDITION_LIMIT: Signal = Signal::real(
+    "pressure_condition_limit",
+    ONE,
+    1e8,
+    "Largest condition number of a cylinder's scaled normal equations at which its polytropic fit is used",
+)
+.range(1.0, 1e15);
+pub const PRESSURE_TDC_CORRECTION: Signal = Signal::real(
+    "pressure_tdc_correction",
+    ONE,
+    1.0,
+    "Share of each cylinder's TDC shift from the compression fit (less the cylinders' mean) the pressure loop corrects its IMEP and CA50 by",
+)
+.range(0.0, 1.0);
+pub const PRESSURE_GAIN_CORRECTION: Signal = Signal::real(
+    "pressure_gain_correction",
+    ONE,
+    1.0,
+    "Share of each pressure sensor's relative gain error from the compression fit the pressure loop corrects its IMEP by",
+)
+.range(0.0, 1.0);
+pub const PRESSURE_CUT_CYCLES: Signal = Signal::integer(
+    "pressure_cut_cycles",
+    2,
+    "Motored cycles of each cylinder's cut-out (in turn, once the pressure loop starts, its fuel shared by the others), from which its TDC and sensor gain are fitted (0: from the firing compression stroke instead)",
+)
+.range(0.0, 100.0);
+pub const PRESSURE_CUT_SPACING: Signal = Signal::real(
+    "pressure_cut_spacing",
+    SECOND,
+    1.0,
+    "Time between the pressure loop's cylinder cut-outs (the exhaust thermocouples recover, so no misfire is flagged)",
+)
+.range(0.0, 3600.0);
+pub const PRESSURE_MOTORED_WINDOW: Signal = Signal::real(
+    "pressure_motored_window",
+    RADIAN,
+    100.0 * DEG,
+    "Half width about TDC of the window of the polytropic fit of a cut-out cylinder's motored cycles",
+)
+.range(10.0 * DEG, 140.0 * DEG);
+pub const PRESSURE_GAIN_DETREND: Signal = Signal::boolean(
+    "pressure_gain_detrend",
+    false,
+    "Take the linear trend along the banks out of the pressure sensors' relative gains (the receiver pressure drop reads as one; so does part of a random gain spread)",
+);
+
 /// Ports of the parameters in the controller's values.
 #[derive(Debug, Clone, Copy)]
 pub struct ParameterPorts {
@@ -282,6 +380,20 @@ pub struct ParameterPorts {
     pub pressure_interval: Port,
     pub pressure_gain: Port,
     pub pressure_dead_band: Port,
+    pub pressure_compression_ratio: Port,
+    pub pressure_peg_window: Port,
+    pub pressure_fit_start: Port,
+    pub pressure_fit_end: Port,
+    pub pressure_timing_gain: Port,
+    pub pressure_max_trim: Port,
+    pub pressure_phasing_scale: Port,
+    pub pressure_condition_limit: Port,
+    pub pressure_tdc_correction: Port,
+    pub pressure_gain_correction: Port,
+    pub pressure_cut_cycles: Port,
+    pub pressure_cut_spacing: Port,
+    pub pressure_motored_window: Port,
+    pub pressure_gain_detrend: Port,
 }
 
 /// Adds every parameter (all tunable) to the controller's interface.
@@ -333,5 +445,19 @@ pub fn add_parameters(b: &mut InterfaceBuilder) -> ParameterPorts {
         pressure_interval: add(PRESSURE_INTERVAL),
         pressure_gain: add(PRESSURE_GAIN),
         pressure_dead_band: add(PRESSURE_DEAD_BAND),
+        pressure_compression_ratio: add(PRESSURE_COMPRESSION_RATIO),
+        pressure_peg_window: add(PRESSURE_PEG_WINDOW),
+        pressure_fit_start: add(PRESSURE_FIT_START),
+        pressure_fit_end: add(PRESSURE_FIT_END),
+        pressure_timing_gain: add(PRESSURE_TIMING_GAIN),
+        pressure_max_trim: add(PRESSURE_MAX_TRIM),
+        pressure_phasing_scale: add(PRESSURE_PHASING_SCALE),
+        pressure_condition_limit: add(PRESSURE_CONDITION_LIMIT),
+        pressure_tdc_correction: add(PRESSURE_TDC_CORRECTION),
+        pressure_gain_correction: add(PRESSURE_GAIN_CORRECTION),
+        pressure_cut_cycles: add(PRESSURE_CUT_CYCLES),
+        pressure_cut_spacing: add(PRESSURE_CUT_SPACING),
+        pressure_motored_window: add(PRESSURE_MOTORED_WINDOW),
+        pressure_gain_detrend: add(PRESSURE_GAIN_DETREND),
     }
 }
