@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{f8313ff4-e3f0-1bc7-caef-ab956606689c}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{5a7155ee-9ed4-314e-4f02-7a4d6544ac51}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -887,307 +887,310 @@
     <ScalarVariable name="speed_stage" valueReference="275" description="Strategy 1&apos;s instantaneous-speed stage: the cylinders&apos; work from the crank speed&apos;s half orders, fused with the exhaust temperatures (false: the exhaust-temperature loop alone)" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="thermocouple_plausibility_limit" valueReference="276" description="A thermocouple whose reading departs further than this from what its cylinder&apos;s work estimate implies is reported (cylinder_status 3) and weighted down" causality="parameter" variability="tunable">
+    <ScalarVariable name="work_cv_band" valueReference="276" description="Band of the cylinders&apos; work spread as strategy 1&apos;s speed stage and temperatures estimate it together: beyond it the fuel compensation starts even while speed_cv is within its band" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="thermocouple_plausibility_limit" valueReference="277" description="A thermocouple whose reading departs further than this from what its cylinder&apos;s work estimate implies is reported (cylinder_status 3) and weighted down" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" min="1.0" max="500.0" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="work_per_fuel_ratio" valueReference="277" description="Relative work a cylinder gains per unit of fuel ratio: the marginal efficiency of a longer injection against the mean&apos;s (the added fuel burns last, at a lower expansion ratio)" causality="parameter" variability="tunable">
+    <ScalarVariable name="work_per_fuel_ratio" valueReference="278" description="Relative work a cylinder gains per unit of fuel ratio: the marginal efficiency of a longer injection against the mean&apos;s (the added fuel burns last, at a lower expansion ratio)" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.3" max="1.5" start="0.9"/>
     </ScalarVariable>
-    <ScalarVariable name="regulation_band" valueReference="278" description="Relative speed deviation from the governor&apos;s reference beyond which compensation is held off" causality="parameter" variability="tunable">
+    <ScalarVariable name="regulation_band" valueReference="279" description="Relative speed deviation from the governor&apos;s reference beyond which compensation is held off" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="exhaust_valid_delay" valueReference="279" description="Running time after the start (or a warm start) before exhaust temperatures are used" causality="parameter" variability="tunable">
+    <ScalarVariable name="exhaust_valid_delay" valueReference="280" description="Running time after the start (or a warm start) before exhaust temperatures are used" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0.0" max="3600.0" start="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor_minimum" valueReference="280" description="Lowest plausible exhaust thermocouple reading" causality="parameter" variability="tunable">
+    <ScalarVariable name="sensor_minimum" valueReference="281" description="Lowest plausible exhaust thermocouple reading" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" min="0.0" max="2000.0" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor_maximum" valueReference="281" description="Highest plausible exhaust thermocouple reading" causality="parameter" variability="tunable">
+    <ScalarVariable name="sensor_maximum" valueReference="282" description="Highest plausible exhaust thermocouple reading" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" min="0.0" max="2000.0" start="1400.0"/>
     </ScalarVariable>
-    <ScalarVariable name="misfire_temperature_drop" valueReference="282" description="A cylinder reading this much below the mean of the others is misfiring" causality="parameter" variability="tunable">
+    <ScalarVariable name="misfire_temperature_drop" valueReference="283" description="A cylinder reading this much below the mean of the others is misfiring" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" min="1.0" max="1000.0" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="misfire_alarm_limit" valueReference="283" description="More misfiring cylinders than this raise alarm" causality="parameter" variability="tunable">
+    <ScalarVariable name="misfire_alarm_limit" valueReference="284" description="More misfiring cylinders than this raise alarm" causality="parameter" variability="tunable">
       <Integer min="0" max="20" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="misfire_shutdown_limit" valueReference="284" description="More misfiring cylinders than this raise shutdown and stop all injection" causality="parameter" variability="tunable">
+    <ScalarVariable name="misfire_shutdown_limit" valueReference="285" description="More misfiring cylinders than this raise shutdown and stop all injection" causality="parameter" variability="tunable">
       <Integer min="0" max="20" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_interval" valueReference="285" description="Time between exhaust-temperature compensation steps (the thermocouples settle in between)" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_interval" valueReference="286" description="Time between exhaust-temperature compensation steps (the thermocouples settle in between)" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0.1" max="3600.0" start="8.0"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_gain" valueReference="286" description="Fraction of the estimated fuel error corrected per compensation step" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_gain" valueReference="287" description="Fraction of the estimated fuel error corrected per compensation step" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="2.0" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_max_step" valueReference="287" description="Largest change of a fuel ratio per step" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_max_step" valueReference="288" description="Largest change of a fuel ratio per step" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_max_deviation" valueReference="288" description="Largest distance of a fuel ratio from 1" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_max_deviation" valueReference="289" description="Largest distance of a fuel ratio from 1" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.15"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_limit" valueReference="289" description="Compensation counter: steps without improving uniformity after which adjusting stops" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_limit" valueReference="290" description="Compensation counter: steps without improving uniformity after which adjusting stops" causality="parameter" variability="tunable">
       <Integer min="0" max="10000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="temperature_fuel_sensitivity" valueReference="290" description="Relative exhaust temperature rise over the charge air per relative fuel change of one cylinder" causality="parameter" variability="tunable">
+    <ScalarVariable name="temperature_fuel_sensitivity" valueReference="291" description="Relative exhaust temperature rise over the charge air per relative fuel change of one cylinder" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.05" max="10.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="temperature_dead_band" valueReference="291" description="Exhaust temperature deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
+    <ScalarVariable name="temperature_dead_band" valueReference="292" description="Exhaust temperature deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" min="0.0" max="100.0" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_temperature_offset[1]" valueReference="292" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 1: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_temperature_offset[1]" valueReference="293" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 1: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_temperature_offset[2]" valueReference="293" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 2: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_temperature_offset[2]" valueReference="294" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 2: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_temperature_offset[3]" valueReference="294" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 3: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_temperature_offset[3]" valueReference="295" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 3: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_temperature_offset[4]" valueReference="295" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 4: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_temperature_offset[4]" valueReference="296" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 4: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" start="80.0"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_temperature_offset[5]" valueReference="296" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 5: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_temperature_offset[5]" valueReference="297" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 5: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" start="115.0"/>
     </ScalarVariable>
-    <ScalarVariable name="compensation_temperature_offset[6]" valueReference="297" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 6: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
+    <ScalarVariable name="compensation_temperature_offset[6]" valueReference="298" description="Exhaust temperature a compensated cylinder is to end below the mean per unit of fuel-ratio reduction, at map_fuel breakpoint 6: shortening an injection removes late-burning fuel, which heats the exhaust more per unit of work than an injector&apos;s flow error, so equal IMEP, not equal temperature, is the target" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" start="165.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_interval" valueReference="298" description="Time between cylinder-pressure loop steps (IMEP averaged in between)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_interval" valueReference="299" description="Time between cylinder-pressure loop steps (IMEP averaged in between)" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0.01" max="3600.0" start="4.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain" valueReference="299" description="Fraction of each cylinder&apos;s relative IMEP deviation corrected per pressure-loop step" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_gain" valueReference="300" description="Fraction of each cylinder&apos;s relative IMEP deviation corrected per pressure-loop step" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="2.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_dead_band" valueReference="300" description="Relative IMEP deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_dead_band" valueReference="301" description="Relative IMEP deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.0002"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_compression_ratio" valueReference="301" description="Nominal compression ratio of the cylinder volume the pressure loop fits the compression polytrope on" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_compression_ratio" valueReference="302" description="Nominal compression ratio of the cylinder volume the pressure loop fits the compression polytrope on" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="5.0" max="30.0" start="15.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_peg_window" valueReference="302" description="Half width about BDC before compression in which each pressure sensor is pegged against boost_pressure" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_peg_window" valueReference="303" description="Half width about BDC before compression in which each pressure sensor is pegged against boost_pressure" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.7853981633974483" start="0.17453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_fit_start" valueReference="303" description="Start of the compression window of the polytropic TDC and gain fit, before TDC (after inlet closing)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_fit_start" valueReference="304" description="Start of the compression window of the polytropic TDC and gain fit, before TDC (after inlet closing)" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0.17453292519943295" max="3.141592653589793" start="2.443460952792061"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_fit_end" valueReference="304" description="End of the compression window of the polytropic fit, before TDC (before the pilot injection)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_fit_end" valueReference="305" description="End of the compression window of the polytropic fit, before TDC (before the pilot injection)" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="1.5707963267948966" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_timing_gain" valueReference="305" description="Fraction of each cylinder&apos;s CA50 deviation from the mean corrected per pressure-loop step by its injection-timing trim (0: no trims)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_timing_gain" valueReference="306" description="Fraction of each cylinder&apos;s CA50 deviation from the mean corrected per pressure-loop step by its injection-timing trim (0: no trims)" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="2.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_max_trim" valueReference="306" description="Largest injection-timing trim of a cylinder (all its pulses) the pressure loop applies" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_max_trim" valueReference="307" description="Largest injection-timing trim of a cylinder (all its pulses) the pressure loop applies" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.17453292519943295" start="0.03490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_phasing_scale" valueReference="307" description="Standard deviation of CA50 the pressure loop&apos;s uniformity measure counts as much as 1 % CV of IMEP" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_phasing_scale" valueReference="308" description="Standard deviation of CA50 the pressure loop&apos;s uniformity measure counts as much as 1 % CV of IMEP" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="1.7453292519943296e-5" max="1.7453292519943295" start="0.017453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_condition_limit" valueReference="308" description="Largest condition number of a cylinder&apos;s scaled normal equations at which its polytropic fit is used" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_condition_limit" valueReference="309" description="Largest condition number of a cylinder&apos;s scaled normal equations at which its polytropic fit is used" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="1.0" max="1000000000000000.0" start="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_correction" valueReference="309" description="Share of each cylinder&apos;s TDC shift from the compression fit (less the cylinders&apos; mean) the pressure loop corrects its IMEP and CA50 by" causality="parameter" variability="tunable">
-      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="1.0"/>
+    <ScalarVariable name="pressure_tdc_correction" valueReference="310" description="Share of each cylinder&apos;s TDC shift from the compression fit (less the cylinders&apos; mean) the pressure loop corrects its IMEP and CA50 by" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_correction" valueReference="310" description="Share of each pressure sensor&apos;s relative gain error from the compression fit the pressure loop corrects its IMEP by" causality="parameter" variability="tunable">
-      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="1.0"/>
+    <ScalarVariable name="pressure_gain_correction" valueReference="311" description="Share of each pressure sensor&apos;s relative gain error from the compression fit the pressure loop corrects its IMEP by" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_cut_cycles" valueReference="311" description="Motored cycles of each cylinder&apos;s cut-out (in turn, once the pressure loop starts, its fuel shared by the others), from which its TDC and sensor gain are fitted (0: from the firing compression stroke instead)" causality="parameter" variability="tunable">
-      <Integer min="0" max="100" start="2"/>
+    <ScalarVariable name="pressure_cut_cycles" valueReference="312" description="Motored cycles of each cylinder&apos;s cut-out (in turn, once the pressure loop starts, its fuel shared by the others), from which its TDC and sensor gain are fitted (0: from the firing compression stroke instead)" causality="parameter" variability="tunable">
+      <Integer min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_cut_spacing" valueReference="312" description="Time between the pressure loop&apos;s cylinder cut-outs (the exhaust thermocouples recover, so no misfire is flagged)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_cut_spacing" valueReference="313" description="Time between the pressure loop&apos;s cylinder cut-outs (the exhaust thermocouples recover, so no misfire is flagged)" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0.0" max="3600.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_motored_window" valueReference="313" description="Half width about TDC of the window of the polytropic fit of a cut-out cylinder&apos;s motored cycles" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_motored_window" valueReference="314" description="Half width about TDC of the window of the polytropic fit of a cut-out cylinder&apos;s motored cycles" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0.17453292519943295" max="2.443460952792061" start="1.7453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_detrend" valueReference="314" description="Take the linear trend along the banks out of the pressure sensors&apos; relative gains (the receiver pressure drop reads as one; so does part of a random gain spread)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_gain_detrend" valueReference="315" description="Take the linear trend along the banks out of the pressure sensors&apos; relative gains (the receiver pressure drop reads as one; so does part of a random gain spread)" causality="parameter" variability="tunable">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="task_period" valueReference="315" description="Period of the controller&apos;s base task, as an engine-control unit&apos;s 1 ms task: governor, injection map, rail control, exhaust-temperature analysis, misfire handling and compensation run at the first communication point at or after each period (at every point when the communication step is longer), while crank speed and angle are sampled at every communication point. 0: the task runs at every communication point" causality="parameter" variability="fixed">
+    <ScalarVariable name="task_period" valueReference="316" description="Period of the controller&apos;s base task, as an engine-control unit&apos;s 1 ms task: governor, injection map, rail control, exhaust-temperature analysis, misfire handling and compensation run at the first communication point at or after each period (at every point when the communication step is longer), while crank speed and angle are sampled at every communication point. 0: the task runs at every communication point" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="0.0" max="0.1" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="fuel_demand" valueReference="316" description="Fuel per cylinder and cycle demanded by the governor (before the ratios)" causality="local" variability="continuous">
+    <ScalarVariable name="fuel_demand" valueReference="317" description="Fuel per cylinder and cycle demanded by the governor (before the ratios)" causality="local" variability="continuous">
       <Real unit="kg" displayUnit="mg"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[1]" valueReference="317" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 1: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[1]" valueReference="318" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 1: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[2]" valueReference="318" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 2: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[2]" valueReference="319" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 2: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[3]" valueReference="319" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 3: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[3]" valueReference="320" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 3: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[4]" valueReference="320" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 4: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[4]" valueReference="321" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 4: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[5]" valueReference="321" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 5: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[5]" valueReference="322" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 5: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[6]" valueReference="322" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 6: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[6]" valueReference="323" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 6: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[7]" valueReference="323" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 7: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[7]" valueReference="324" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 7: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[8]" valueReference="324" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 8: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[8]" valueReference="325" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 8: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[9]" valueReference="325" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 9: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[9]" valueReference="326" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 9: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[10]" valueReference="326" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 10: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[10]" valueReference="327" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 10: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[1]" valueReference="327" description="Standard error of speed_order[1] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[1]" valueReference="328" description="Standard error of speed_order[1] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[2]" valueReference="328" description="Standard error of speed_order[2] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[2]" valueReference="329" description="Standard error of speed_order[2] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[3]" valueReference="329" description="Standard error of speed_order[3] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[3]" valueReference="330" description="Standard error of speed_order[3] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[4]" valueReference="330" description="Standard error of speed_order[4] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[4]" valueReference="331" description="Standard error of speed_order[4] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[5]" valueReference="331" description="Standard error of speed_order[5] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[5]" valueReference="332" description="Standard error of speed_order[5] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[6]" valueReference="332" description="Standard error of speed_order[6] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[6]" valueReference="333" description="Standard error of speed_order[6] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[7]" valueReference="333" description="Standard error of speed_order[7] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[7]" valueReference="334" description="Standard error of speed_order[7] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[8]" valueReference="334" description="Standard error of speed_order[8] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[8]" valueReference="335" description="Standard error of speed_order[8] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[9]" valueReference="335" description="Standard error of speed_order[9] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[9]" valueReference="336" description="Standard error of speed_order[9] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[10]" valueReference="336" description="Standard error of speed_order[10] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[10]" valueReference="337" description="Standard error of speed_order[10] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[1]" valueReference="337" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A1 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[1]" valueReference="338" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A1 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[2]" valueReference="338" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A2 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[2]" valueReference="339" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A2 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[3]" valueReference="339" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A3 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[3]" valueReference="340" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A3 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[4]" valueReference="340" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A4 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[4]" valueReference="341" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A4 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[5]" valueReference="341" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A5 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[5]" valueReference="342" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A5 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[6]" valueReference="342" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A6 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[6]" valueReference="343" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A6 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[7]" valueReference="343" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A7 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[7]" valueReference="344" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A7 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[8]" valueReference="344" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A8 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[8]" valueReference="345" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A8 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[9]" valueReference="345" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A9 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[9]" valueReference="346" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A9 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[10]" valueReference="346" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A10 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[10]" valueReference="347" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A10 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[11]" valueReference="347" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B1 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[11]" valueReference="348" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B1 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[12]" valueReference="348" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B2 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[12]" valueReference="349" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B2 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[13]" valueReference="349" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B3 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[13]" valueReference="350" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B3 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[14]" valueReference="350" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B4 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[14]" valueReference="351" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B4 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[15]" valueReference="351" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B5 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[15]" valueReference="352" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B5 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[16]" valueReference="352" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B6 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[16]" valueReference="353" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B6 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[17]" valueReference="353" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B7 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[17]" valueReference="354" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B7 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[18]" valueReference="354" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B8 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[18]" valueReference="355" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B8 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[19]" valueReference="355" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B9 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[19]" valueReference="356" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B9 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[20]" valueReference="356" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B10 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[20]" valueReference="357" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B10 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[1]" valueReference="357" description="The relative work excess of cylinder A1 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[1]" valueReference="358" description="The relative work excess of cylinder A1 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[2]" valueReference="358" description="The relative work excess of cylinder A2 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[2]" valueReference="359" description="The relative work excess of cylinder A2 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[3]" valueReference="359" description="The relative work excess of cylinder A3 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[3]" valueReference="360" description="The relative work excess of cylinder A3 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[4]" valueReference="360" description="The relative work excess of cylinder A4 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[4]" valueReference="361" description="The relative work excess of cylinder A4 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[5]" valueReference="361" description="The relative work excess of cylinder A5 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[5]" valueReference="362" description="The relative work excess of cylinder A5 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[6]" valueReference="362" description="The relative work excess of cylinder A6 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[6]" valueReference="363" description="The relative work excess of cylinder A6 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[7]" valueReference="363" description="The relative work excess of cylinder A7 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[7]" valueReference="364" description="The relative work excess of cylinder A7 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[8]" valueReference="364" description="The relative work excess of cylinder A8 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[8]" valueReference="365" description="The relative work excess of cylinder A8 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[9]" valueReference="365" description="The relative work excess of cylinder A9 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[9]" valueReference="366" description="The relative work excess of cylinder A9 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[10]" valueReference="366" description="The relative work excess of cylinder A10 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[10]" valueReference="367" description="The relative work excess of cylinder A10 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[11]" valueReference="367" description="The relative work excess of cylinder B1 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[11]" valueReference="368" description="The relative work excess of cylinder B1 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[12]" valueReference="368" description="The relative work excess of cylinder B2 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[12]" valueReference="369" description="The relative work excess of cylinder B2 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[13]" valueReference="369" description="The relative work excess of cylinder B3 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[13]" valueReference="370" description="The relative work excess of cylinder B3 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[14]" valueReference="370" description="The relative work excess of cylinder B4 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[14]" valueReference="371" description="The relative work excess of cylinder B4 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[15]" valueReference="371" description="The relative work excess of cylinder B5 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[15]" valueReference="372" description="The relative work excess of cylinder B5 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[16]" valueReference="372" description="The relative work excess of cylinder B6 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[16]" valueReference="373" description="The relative work excess of cylinder B6 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[17]" valueReference="373" description="The relative work excess of cylinder B7 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[17]" valueReference="374" description="The relative work excess of cylinder B7 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[18]" valueReference="374" description="The relative work excess of cylinder B8 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[18]" valueReference="375" description="The relative work excess of cylinder B8 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[19]" valueReference="375" description="The relative work excess of cylinder B9 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[19]" valueReference="376" description="The relative work excess of cylinder B9 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[20]" valueReference="376" description="The relative work excess of cylinder B10 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[20]" valueReference="377" description="The relative work excess of cylinder B10 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
   </ModelVariables>

@@ -330,8 +330,11 @@ impl ControllerModel {
             1 => {
                 let s = compensation_settings(v, p, v.real(q.compensation_interval), v.real(q.compensation_gain));
                 self.exhaust_loop.shield(&active, &s);
-                let loop_running = valid && steady && self.compensation_started;
-                if analysed && loop_running && !self.exhaust_loop.frozen {
+                // with the speed stage every steady interval is measured, also before the start:
+                // open-loop readings are the observer's best; the fused estimate may start the
+                // loop where the speed alone sees too little of the pattern
+                let measuring = analysed && valid && steady && !self.exhaust_loop.frozen;
+                if measuring && (self.compensation_started || (speed_stage && observation.is_some())) {
                     let excluded: [bool; CYLINDERS] = std::array::from_fn(|k| self.sensors.failed[k] || shielded[k]);
                     let stats = statistics(&readings, &excluded);
                     // relative fuel excess from the temperature rise over the charge air
@@ -353,10 +356,14 @@ impl ControllerModel {
                         }
                     };
                     let (error, spread) = step;
+                    let fused_cv = (error.iter().map(|e| e * e).sum::<f64>() / CYLINDERS as f64).sqrt();
+                    self.compensation_started |=
+                        speed_stage && observation.is_some() && fused_cv > v.real(q.work_cv_band);
                     // with the speed stage the counter judges by what the speed sees, which the
                     // temperatures cannot talk it out of
                     let spread = if speed_stage && observation.is_some() { self.speed_cv } else { spread };
-                    if self.exhaust_loop.step(&error, spread, &stats.used, &active, &s)
+                    if self.compensation_started
+                        && self.exhaust_loop.step(&error, spread, &stats.used, &active, &s)
                         && log.wants(Status::Ok, "logEvents")
                     {
                         log.info(

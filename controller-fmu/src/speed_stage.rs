@@ -159,7 +159,8 @@ mod tests {
         let seen = work_from_speed(&obs).expect("solve");
         let strongest = seen.iamax();
         assert_eq!(strongest, 4, "{seen:?}");
-        assert!(seen[4] > 0.005 && seen[4] < 0.03, "{}", seen[4]);
+        // the half orders see about a sixth of it through the calibration's noise
+        assert!(seen[4] > 0.1 * 0.0285 && seen[4] < 0.0285, "{}", seen[4]);
         assert!(cv(&obs) > 10.0 * cv(&balanced));
         // away from the calibration speed there is no observation
         assert!(observe(&orders_for(&x, fuel), fuel, 0.9 * speed).is_none());

@@ -7,12 +7,15 @@
 //! work over the mean, less 1, at ratios 1; balance_observer.rs refers the measurements to it):
 //! - pattern x ~ N(0, σp²·P₀), P₀ the centring projection (the governor holds the total);
 //! - speed d = A·x + n, n ~ N(0, N) (speed_stage.rs);
-//! - temperatures t_k = x_k + c + e_k, e_k ~ N(0, σt²/w_k): a cylinder's reading over the mean
-//!   per unit rise; c the common level, w_k the plausibility weight, e what makes a reading
-//!   differ from its cylinder's work (thermocouple bias, the exhaust heat of late combustion).
+//! - temperatures t_k = α·x_k + c + e_k, e_k ~ N(0, σt²/w_k): a cylinder's reading over the
+//!   mean per unit rise; α how much of a unit of work the temperature shows (a flow error heats
+//!   the exhaust less than its share of the rise), c the common level, w_k the plausibility
+//!   weight, e what makes a reading differ from its cylinder's work (thermocouple bias, the
+//!   exhaust heat of late combustion).
 //!
-//! σp and σt are found by maximizing the marginal likelihood of (d, t) on a grid (empirical
-//! Bayes), c by generalized least squares at each grid point; x is then the posterior mean. A
+//! σp, σt and α are found by maximizing the marginal likelihood of (d, t) on a grid (empirical
+//! Bayes: the speed gives the work's scale where it sees it), c by generalized least squares at
+//! each grid point; x is then the posterior mean. A
 //! bias kind makes σt large against what the speed sees, and the temperatures lose weight in the
 //! patterns the speed cannot check; a flow kind makes σt small, and they keep it.
 
@@ -30,7 +33,9 @@ type JointMatrix = SMatrix<f64, JOINT, JOINT>;
 type Square = SMatrix<f64, CYLINDERS, CYLINDERS>;
 
 /// Grid of the standard deviations searched (relative work), logarithmic: 0.05 % .. 8 %.
-const GRID: usize = 15;
+const GRID: usize = 13;
+/// Grid of α searched: 0.5 .. 1.3.
+const SCALES: [f64; 9] = [0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3];
 const SD_LOW: f64 = 5e-4;
 const SD_HIGH: f64 = 0.08;
 /// Standard deviation left to the mean of x (the governor's part): nearly none.
@@ -59,6 +64,7 @@ pub struct Fused {
     pub work: [f64; CYLINDERS],
     pub pattern_sd: f64,
     pub temperature_sd: f64,
+    pub scale: f64,
     /// each used reading less what the estimate implies (relative units; 0 when unused)
     pub residual: [f64; CYLINDERS],
 }
@@ -69,7 +75,13 @@ struct Fit {
     x: Work,
 }
 
-fn fit(obs: &SpeedObservation, t: &TemperatureReading, pattern_sd: f64, temperature_sd: f64) -> Option<Fit> {
+fn fit(
+    obs: &SpeedObservation,
+    t: &TemperatureReading,
+    pattern_sd: f64,
+    temperature_sd: f64,
+    scale: f64,
+) -> Option<Fit> {
     let covariance_x =
         centring() * (pattern_sd * pattern_sd) + Square::from_element(MEAN_SD * MEAN_SD / CYLINDERS as f64);
     // H = [A; I]: the joint covariance H Σx Hᵀ + noise
@@ -77,7 +89,7 @@ fn fit(obs: &SpeedObservation, t: &TemperatureReading, pattern_sd: f64, temperat
         if r < COMPONENTS {
             obs.signature[(r, k)]
         } else if r - COMPONENTS == k {
-            1.0
+            scale
         } else {
             0.0
         }
@@ -121,20 +133,22 @@ fn grid(i: usize) -> f64 {
 
 /// The fused estimate (None when no grid point could be solved).
 pub fn fuse(obs: &SpeedObservation, t: &TemperatureReading) -> Option<Fused> {
-    let mut best: Option<(Fit, f64, f64)> = None;
+    let mut best: Option<(Fit, f64, f64, f64)> = None;
     for i in 0..GRID {
         for j in 0..GRID {
-            let (sp, st) = (grid(i), grid(j));
-            if let Some(f) = fit(obs, t, sp, st) {
-                if best.as_ref().is_none_or(|(b, _, _)| f.log_likelihood > b.log_likelihood) {
-                    best = Some((f, sp, st));
+            for &scale in &SCALES {
+                let (sp, st) = (grid(i), grid(j));
+                if let Some(f) = fit(obs, t, sp, st, scale) {
+                    if best.as_ref().is_none_or(|(b, ..)| f.log_likelihood > b.log_likelihood) {
+                        best = Some((f, sp, st, scale));
+                    }
                 }
             }
         }
     }
-    let (f, pattern_sd, temperature_sd) = best?;
-    let residual = std::array::from_fn(|k| if t.used[k] { t.relative[k] - f.x[k] - f.level } else { 0.0 });
-    Some(Fused { work: std::array::from_fn(|k| f.x[k]), pattern_sd, temperature_sd, residual })
+    let (f, pattern_sd, temperature_sd, scale) = best?;
+    let residual = std::array::from_fn(|k| if t.used[k] { t.relative[k] - scale * f.x[k] - f.level } else { 0.0 });
+    Some(Fused { work: std::array::from_fn(|k| f.x[k]), pattern_sd, temperature_sd, scale, residual })
 }
 
 #[cfg(test)]

@@ -126,6 +126,13 @@ pub const SPEED_CV_BAND: Signal = Signal::real(
     "Band of speed_cv: non-uniformity beyond it starts the fuel compensation",
 )
 .range(0.0, 10.0);
+pub const WORK_CV_BAND: Signal = Signal::real(
+    "work_cv_band",
+    ONE,
+    0.005,
+    "Band of the cylinders' work spread as strategy 1's speed stage and temperatures estimate it together: beyond it the fuel compensation starts even while speed_cv is within its band",
+)
+.range(0.0, 1.0);
 pub const SPEED_STAGE: Signal = Signal::boolean(
     "speed_stage",
     true,
@@ -304,20 +311,20 @@ pub const PRESSURE_CONDITION_LIMIT: Signal = Signal::real(
 pub const PRESSURE_TDC_CORRECTION: Signal = Signal::real(
     "pressure_tdc_correction",
     ONE,
-    1.0,
+    0.0,
     "Share of each cylinder's TDC shift from the compression fit (less the cylinders' mean) the pressure loop corrects its IMEP and CA50 by",
 )
 .range(0.0, 1.0);
 pub const PRESSURE_GAIN_CORRECTION: Signal = Signal::real(
     "pressure_gain_correction",
     ONE,
-    1.0,
+    0.0,
     "Share of each pressure sensor's relative gain error from the compression fit the pressure loop corrects its IMEP by",
 )
 .range(0.0, 1.0);
 pub const PRESSURE_CUT_CYCLES: Signal = Signal::integer(
     "pressure_cut_cycles",
-    2,
+    0,
     "Motored cycles of each cylinder's cut-out (in turn, once the pressure loop starts, its fuel shared by the others), from which its TDC and sensor gain are fitted (0: from the firing compression stroke instead)",
 )
 .range(0.0, 100.0);
@@ -370,6 +377,7 @@ pub struct ParameterPorts {
     pub rail_integral_time: Port,
     pub speed_cv_band: Port,
     pub speed_stage: Port,
+    pub work_cv_band: Port,
     pub thermocouple_plausibility_limit: Port,
     pub work_per_fuel_ratio: Port,
     pub regulation_band: Port,
@@ -436,6 +444,7 @@ pub fn add_parameters(b: &mut InterfaceBuilder) -> ParameterPorts {
         rail_integral_time: add(RAIL_INTEGRAL_TIME),
         speed_cv_band: add(SPEED_CV_BAND),
         speed_stage: add(SPEED_STAGE),
+        work_cv_band: add(WORK_CV_BAND),
         thermocouple_plausibility_limit: add(THERMOCOUPLE_PLAUSIBILITY_LIMIT),
         work_per_fuel_ratio: add(WORK_PER_FUEL_RATIO),
         regulation_band: add(REGULATION_BAND),
