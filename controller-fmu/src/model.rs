@@ -143,6 +143,13 @@ fn map_settings<'a>(v: &'a Values, p: &ControllerPorts) -> MapSettings<'a> {
     }
 }
 
+/// The exhaust temperature's rise over the charge air per unit of relative fuel: what converts a
+/// reading's deviation into relative fuel.
+fn temperature_rise(stats: &ExhaustStatistics, v: &Values) -> f64 {
+    let p = ports();
+    (stats.mean - v.real(p.boost_temperature)).max(1.0) * v.real(p.parameters.temperature_fuel_sensitivity)
+}
+
 /// Tables must rise along their breakpoints for interpolation to mean anything.
 fn check_tables(v: &Values, p: &ControllerPorts) -> Result<(), ModelError> {
     let q = &p.parameters;
@@ -337,11 +344,9 @@ impl ControllerModel {
                 if measuring && (self.compensation_started || (speed_stage && observation.is_some())) {
                     let excluded: [bool; CYLINDERS] = std::array::from_fn(|k| self.sensors.failed[k] || shielded[k]);
                     let stats = statistics(&readings, &excluded);
-                    // relative fuel excess from the temperature rise over the charge air
-                    let rise =
-                        (stats.mean - v.real(p.boost_temperature)).max(1.0) * v.real(q.temperature_fuel_sensitivity);
+                    let rise = temperature_rise(&stats, v);
                     let step = match observation.as_ref().filter(|_| speed_stage) {
-                        Some(obs) => self.fused_error(obs, &stats, rise, fuel, v, time, log),
+                        Some(obs) => self.fused_error(obs, &stats, fuel, v, time, log),
                         None => {
                             let offset =
                                 interpolate(v.reals(q.map_fuel), v.reals(q.compensation_temperature_offset), fuel);
@@ -426,13 +431,13 @@ impl ControllerModel {
         &mut self,
         obs: &SpeedObservation,
         stats: &ExhaustStatistics,
-        rise: f64,
         fuel: f64,
         v: &mut Values,
         time: f64,
         log: &Logger,
     ) -> ([f64; CYLINDERS], f64) {
         let q = &ports().parameters;
+        let rise = temperature_rise(stats, v);
         let eta = v.real(q.work_per_fuel_ratio);
         let ratio = &self.exhaust_loop.ratio;
         let n = stats.used.iter().filter(|&&u| u).count().max(1) as f64;
