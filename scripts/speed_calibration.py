@@ -133,15 +133,8 @@ def write(rows, speed):
         f"pub const BALANCED_ERROR: [[f64; 10]; {len(rows)}] = [",
         *[f"    {rust_array(r[2])}," for r in rows],
         "];",
-        "#[rustfmt::skip]",
-        f"pub const SIGNATURE: [[[f64; 20]; 10]; {len(rows)}] = [",
     ]
-    for r in rows:
-        lines.append("    [")
-        lines += [f"        {rust_array(row)}," for row in r[3]]
-        lines.append("    ],")
-    lines.append("];")
-    for name, column in (("SHIFT_SIGNATURE", 5), ("CHARGE_SIGNATURE", 6)):
+    for name, column in (("SIGNATURE", 3), ("SHIFT_SIGNATURE", 5), ("CHARGE_SIGNATURE", 6)):
         lines += ["#[rustfmt::skip]", f"pub const {name}: [[[f64; 20]; 10]; {len(rows)}] = ["]
         for r in rows:
             lines.append("    [")

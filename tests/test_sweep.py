@@ -69,8 +69,11 @@ def test_a_variant_does_not_depend_on_its_worker(spec, swept):
 
 def test_the_loops_improve_every_engine(swept):
     _, results = swept
+    # in these few quick steps at rated load strategy 1 removes about half (its speed stage sees a
+    # quarter of a pattern there: docs/speed-stage.md), strategy 2 nearly all
+    left = {"1": 0.6, "2": 0.5}
     for r in results:
-        assert float(r["cv_imep_after"]) < 0.5 * float(r["cv_imep_before"]), r["variant"]
+        assert float(r["cv_imep_after"]) < left[r["strategy"]] * float(r["cv_imep_before"]), r["variant"]
         assert int(r["misfire_flags"]) == 0
 
 

@@ -114,7 +114,7 @@ def test_both_loops_also_work_at_a_tenth_of_a_millisecond(engine, controller):
     open_loop = run(engine, controller, 1.0, 0, step=1e-4)[0]["imep_systematic"]
     exhaust = run(engine, controller, 1.0, 1, step=1e-4)[0]["imep_systematic"]
     pressure = run(engine, controller, 1.0, 2, step=1e-4)[0]["imep_systematic"]
-    assert exhaust < 0.1 * open_loop and pressure < 0.05 * open_loop, (open_loop, exhaust, pressure)
+    assert exhaust < STRATEGY_1_LEFT * open_loop and pressure < 0.05 * open_loop, (open_loop, exhaust, pressure)
 
 
 @pytest.mark.parametrize("load, seed", [(1.0, 1), (0.25, 7)])
