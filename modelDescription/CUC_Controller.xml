@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{5a7155ee-9ed4-314e-4f02-7a4d6544ac51}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{117c352a-2861-25ac-6127-41df348f8c17}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -990,13 +990,13 @@
       <Real unit="1" displayUnit="%" min="1.0" max="1000000000000000.0" start="100000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="pressure_tdc_correction" valueReference="310" description="Share of each cylinder&apos;s TDC shift from the compression fit (less the cylinders&apos; mean) the pressure loop corrects its IMEP and CA50 by" causality="parameter" variability="tunable">
-      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.0"/>
+      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="pressure_gain_correction" valueReference="311" description="Share of each pressure sensor&apos;s relative gain error from the compression fit the pressure loop corrects its IMEP by" causality="parameter" variability="tunable">
-      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.0"/>
+      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="pressure_cut_cycles" valueReference="312" description="Motored cycles of each cylinder&apos;s cut-out (in turn, once the pressure loop starts, its fuel shared by the others), from which its TDC and sensor gain are fitted (0: from the firing compression stroke instead)" causality="parameter" variability="tunable">
-      <Integer min="0" max="100" start="0"/>
+      <Integer min="0" max="100" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="pressure_cut_spacing" valueReference="313" description="Time between the pressure loop&apos;s cylinder cut-outs (the exhaust thermocouples recover, so no misfire is flagged)" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0.0" max="3600.0" start="1.0"/>
@@ -1004,8 +1004,8 @@
     <ScalarVariable name="pressure_motored_window" valueReference="314" description="Half width about TDC of the window of the polytropic fit of a cut-out cylinder&apos;s motored cycles" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0.17453292519943295" max="2.443460952792061" start="1.7453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_detrend" valueReference="315" description="Take the linear trend along the banks out of the pressure sensors&apos; relative gains (the receiver pressure drop reads as one; so does part of a random gain spread)" causality="parameter" variability="tunable">
-      <Boolean start="false"/>
+    <ScalarVariable name="pressure_charge_pattern" valueReference="315" description="Refer the pressure sensors&apos; relative gains to the engine type&apos;s pattern of trapped pressure across the cylinders (ECU calibration by fuel demand, recorded on balanced engines); off: to the mean of the cylinders" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="task_period" valueReference="316" description="Period of the controller&apos;s base task, as an engine-control unit&apos;s 1 ms task: governor, injection map, rail control, exhaust-temperature analysis, misfire handling and compensation run at the first communication point at or after each period (at every point when the communication step is longer), while crank speed and angle are sampled at every communication point. 0: the task runs at every communication point" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="0.0" max="0.1" start="0.001"/>
@@ -1192,6 +1192,126 @@
     </ScalarVariable>
     <ScalarVariable name="speed_work_estimate[20]" valueReference="377" description="The relative work excess of cylinder B10 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[1]" valueReference="378" description="Strategy 2&apos;s estimate of the gain of cylinder A1&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[2]" valueReference="379" description="Strategy 2&apos;s estimate of the gain of cylinder A2&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[3]" valueReference="380" description="Strategy 2&apos;s estimate of the gain of cylinder A3&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[4]" valueReference="381" description="Strategy 2&apos;s estimate of the gain of cylinder A4&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[5]" valueReference="382" description="Strategy 2&apos;s estimate of the gain of cylinder A5&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[6]" valueReference="383" description="Strategy 2&apos;s estimate of the gain of cylinder A6&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[7]" valueReference="384" description="Strategy 2&apos;s estimate of the gain of cylinder A7&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[8]" valueReference="385" description="Strategy 2&apos;s estimate of the gain of cylinder A8&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[9]" valueReference="386" description="Strategy 2&apos;s estimate of the gain of cylinder A9&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[10]" valueReference="387" description="Strategy 2&apos;s estimate of the gain of cylinder A10&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[11]" valueReference="388" description="Strategy 2&apos;s estimate of the gain of cylinder B1&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[12]" valueReference="389" description="Strategy 2&apos;s estimate of the gain of cylinder B2&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[13]" valueReference="390" description="Strategy 2&apos;s estimate of the gain of cylinder B3&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[14]" valueReference="391" description="Strategy 2&apos;s estimate of the gain of cylinder B4&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[15]" valueReference="392" description="Strategy 2&apos;s estimate of the gain of cylinder B5&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[16]" valueReference="393" description="Strategy 2&apos;s estimate of the gain of cylinder B6&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[17]" valueReference="394" description="Strategy 2&apos;s estimate of the gain of cylinder B7&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[18]" valueReference="395" description="Strategy 2&apos;s estimate of the gain of cylinder B8&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[19]" valueReference="396" description="Strategy 2&apos;s estimate of the gain of cylinder B9&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_gain_estimate[20]" valueReference="397" description="Strategy 2&apos;s estimate of the gain of cylinder B10&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[1]" valueReference="398" description="Strategy 2&apos;s estimate of where cylinder A1&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[2]" valueReference="399" description="Strategy 2&apos;s estimate of where cylinder A2&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[3]" valueReference="400" description="Strategy 2&apos;s estimate of where cylinder A3&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[4]" valueReference="401" description="Strategy 2&apos;s estimate of where cylinder A4&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[5]" valueReference="402" description="Strategy 2&apos;s estimate of where cylinder A5&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[6]" valueReference="403" description="Strategy 2&apos;s estimate of where cylinder A6&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[7]" valueReference="404" description="Strategy 2&apos;s estimate of where cylinder A7&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[8]" valueReference="405" description="Strategy 2&apos;s estimate of where cylinder A8&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[9]" valueReference="406" description="Strategy 2&apos;s estimate of where cylinder A9&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[10]" valueReference="407" description="Strategy 2&apos;s estimate of where cylinder A10&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[11]" valueReference="408" description="Strategy 2&apos;s estimate of where cylinder B1&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[12]" valueReference="409" description="Strategy 2&apos;s estimate of where cylinder B2&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[13]" valueReference="410" description="Strategy 2&apos;s estimate of where cylinder B3&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[14]" valueReference="411" description="Strategy 2&apos;s estimate of where cylinder B4&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[15]" valueReference="412" description="Strategy 2&apos;s estimate of where cylinder B5&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[16]" valueReference="413" description="Strategy 2&apos;s estimate of where cylinder B6&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[17]" valueReference="414" description="Strategy 2&apos;s estimate of where cylinder B7&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[18]" valueReference="415" description="Strategy 2&apos;s estimate of where cylinder B8&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[19]" valueReference="416" description="Strategy 2&apos;s estimate of where cylinder B9&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_tdc_estimate[20]" valueReference="417" description="Strategy 2&apos;s estimate of where cylinder B10&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

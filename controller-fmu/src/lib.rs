@@ -4,9 +4,11 @@
 //! `fmi-export`. One module per controller function.
 
 pub mod balance_observer;
+pub mod charge_pattern_table;
 pub mod crank_orders;
 pub mod cycle_speed;
 pub mod exhaust_analysis;
+pub mod exhaust_pattern_table;
 pub mod fuel_compensation;
 pub mod governor;
 pub mod injection_map;

@@ -19,6 +19,7 @@ use signals::{Interface, Values};
 use crate::balance_observer::BalanceObserver;
 use crate::crank_orders::{CrankOrders, OrderMeans};
 use crate::exhaust_analysis::{statistics, ExhaustStatistics, SensorCheck};
+use crate::exhaust_pattern_table;
 use crate::fuel_compensation::{temperature_error, CompensationSettings, FuelCompensation};
 use crate::governor::{Governor, GovernorInputs, GovernorSettings, Phase};
 use crate::injection_map::{map_point, pulse_spectrum, rail_setpoint, MapSettings};
@@ -27,7 +28,7 @@ use crate::pressure_loop::{PressureLoop, PressureSettings};
 use crate::rail_control::RailControl;
 use crate::speed_stage::{observe, speed_cv, work_from_speed, SpeedObservation};
 use crate::synchronous_speed::SynchronousSpeed;
-use crate::table::interpolate;
+use crate::table::{interpolate, interpolate_column};
 use crate::work_estimate::{fuse, TemperatureReading};
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -101,6 +102,12 @@ fn compensation_settings(v: &Values, p: &ControllerPorts, interval: f64, gain: f
         max_deviation: v.real(q.compensation_max_deviation),
         limit: v.integer(q.compensation_limit),
     }
+}
+
+/// Cylinder `k`'s exhaust temperature reading less the mean of the cylinders on a balanced engine
+/// of the type at fuel demand `fuel`, K (the ECU calibration `exhaust_pattern_table`).
+fn exhaust_pattern(k: usize, fuel: f64) -> f64 {
+    interpolate_column(&exhaust_pattern_table::FUEL, &exhaust_pattern_table::PATTERN, k, fuel)
 }
 
 fn cylinder_names(flags: &[bool; CYLINDERS]) -> String {
@@ -343,7 +350,9 @@ impl ControllerModel {
                 let measuring = analysed && valid && steady && !self.exhaust_loop.frozen;
                 if measuring && (self.compensation_started || (speed_stage && observation.is_some())) {
                     let excluded: [bool; CYLINDERS] = std::array::from_fn(|k| self.sensors.failed[k] || shielded[k]);
-                    let stats = statistics(&readings, &excluded);
+                    // referred to the balanced engine's own pattern along the banks
+                    let referred: [f64; CYLINDERS] = std::array::from_fn(|k| readings[k] - exhaust_pattern(k, fuel));
+                    let stats = statistics(&referred, &excluded);
                     let rise = temperature_rise(&stats, v);
                     let step = match observation.as_ref().filter(|_| speed_stage) {
                         Some(obs) => self.fused_error(obs, &stats, fuel, v, time, log),
@@ -381,7 +390,7 @@ impl ControllerModel {
             }
             2 => {
                 let s = PressureSettings::from_values(v, p);
-                let report = self.pressure_loop.update(time, valid && steady, &active, &s);
+                let report = self.pressure_loop.update(time, valid && steady, &active, fuel, &s);
                 if let Some(r) = report.filter(|_| log.wants(Status::Ok, "logEvents")) {
                     log.info(
                         "logEvents",
@@ -395,6 +404,9 @@ impl ControllerModel {
                         ),
                     );
                 }
+                let (gain, tdc) = self.pressure_loop.calibration();
+                v.reals_mut(p.pressure_gain_estimate).copy_from_slice(&gain);
+                v.reals_mut(p.pressure_tdc_estimate).copy_from_slice(&tdc);
                 self.pressure_loop.command_ratio()
             }
             _ => [1.0; CYLINDERS],
@@ -515,7 +527,8 @@ impl Model for ControllerModel {
         let now = time + step;
         self.sample_speed(values, now);
         let p = ports();
-        let speed = self.governor_speed.sample(now, values.real(p.crank_angle), values.real(p.crank_speed));
+        let hold = values.integer(p.strategy) == 2 && self.pressure_loop.intervening(now);
+        let speed = self.governor_speed.sample(now, values.real(p.crank_angle), values.real(p.crank_speed), hold);
         // a light low-pass: the tooth speed moves in steps at its edges, which a task at every
         // point would otherwise differentiate one by one
         self.governed_speed = if self.governed_speed > 0.0 {

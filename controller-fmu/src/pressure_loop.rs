@@ -21,11 +21,13 @@ use signals::controller::ControllerPorts;
 use signals::cylinders::{firing_position, CYLINDERS};
 use signals::Values;
 
+use crate::charge_pattern_table;
 use crate::exhaust_analysis::coefficient_of_variation;
 use crate::fuel_compensation::{equalize, CompensationSettings};
 use crate::pressure_analysis::{
     ca50, firing_angle, fit_polytrope, fit_polytrope_on, imep, AnalysisSettings, Polytrope, TraceAccumulator,
 };
+use crate::table::interpolate_column;
 
 const PI: f64 = std::f64::consts::PI;
 const CYCLE: f64 = 4.0 * PI;
@@ -132,6 +134,9 @@ const CALIBRATION_MEMORY: u32 = 8;
 const GAIN_BAND: f64 = 0.2;
 /// Cut-outs tried per cylinder before its calibration is given up.
 const CUT_TRIES: u32 = 3;
+/// After a cut-out, the time the governor's speed still holds: the restored cylinder's first
+/// cycles and the last injections commanded for the cut reach the shaft (two cycles at idle), s.
+const CUT_SETTLING: f64 = 0.3;
 
 #[derive(Debug, Clone, Copy)]
 pub struct PressureSettings {
@@ -158,8 +163,8 @@ pub struct PressureSettings {
     pub cut_spacing: f64,
     /// half width of the motored fit's window about TDC, rad
     pub motored_window: f64,
-    /// take the trend along the banks out of the relative gains
-    pub gain_detrend: bool,
+    /// refer the relative gains to the engine type's trapped-pressure pattern
+    pub charge_pattern: bool,
 }
 
 impl PressureSettings {
@@ -194,7 +199,7 @@ impl PressureSettings {
             cut_cycles: v.integer(q.pressure_cut_cycles).max(0) as u32,
             cut_spacing: v.real(q.pressure_cut_spacing),
             motored_window: v.real(q.pressure_motored_window),
-            gain_detrend: v.boolean(q.pressure_gain_detrend),
+            charge_pattern: v.boolean(q.pressure_charge_pattern),
         }
     }
 }
@@ -245,7 +250,10 @@ pub struct PressureLoop {
     /// each cylinder's fit of its motored cycles
     pub motored_fit: [Option<Polytrope>; CYLINDERS],
     motored_boost: [f64; CYLINDERS],
+    /// the governor's fuel demand at each cylinder's cut-out, kg (keys the charge pattern)
+    motored_fuel: [f64; CYLINDERS],
     cut_tries: [u32; CYLINDERS],
+    cut_ended: f64,
 }
 
 impl Default for PressureLoop {
@@ -273,39 +281,17 @@ impl Default for PressureLoop {
             motored: TraceAccumulator::default(),
             motored_fit: [None; CYLINDERS],
             motored_boost: [0.0; CYLINDERS],
+            motored_fuel: [0.0; CYLINDERS],
             cut_tries: [0; CYLINDERS],
+            cut_ended: f64::NEG_INFINITY,
         }
     }
 }
 
-/// The receiver's pressure falls along the banks (the flywheel-end cylinders trap less), which
-/// reads as a gain trend along the bank: the trend in the bank position (A1..A10 and B1..B10
-/// alike) is taken out of the relative gains; random sensor gains lose one degree of freedom of
-/// twenty.
-fn detrend(gain: &mut [f64; CYLINDERS], used: &[bool; CYLINDERS]) {
-    let half = CYLINDERS / 2;
-    let position = |k: usize| (k % half) as f64;
-    let n = used.iter().filter(|&&u| u).count() as f64;
-    if n < 3.0 {
-        return;
-    }
-    let (mut sx, mut sy) = (0.0, 0.0);
-    for k in (0..CYLINDERS).filter(|&k| used[k]) {
-        sx += position(k);
-        sy += gain[k];
-    }
-    let (mx, my) = (sx / n, sy / n);
-    let (mut sxx, mut sxy) = (0.0, 0.0);
-    for k in (0..CYLINDERS).filter(|&k| used[k]) {
-        sxx += (position(k) - mx).powi(2);
-        sxy += (position(k) - mx) * (gain[k] - my);
-    }
-    if sxx > 0.0 {
-        let slope = sxy / sxx;
-        for k in (0..CYLINDERS).filter(|&k| used[k]) {
-            gain[k] -= slope * (position(k) - mx);
-        }
-    }
+/// Cylinder `k`'s trapped pressure relative to the mean of the cylinders on a balanced engine of
+/// the type at fuel demand `fuel` (the ECU calibration `charge_pattern_table`).
+fn charge_pattern(k: usize, fuel: f64) -> f64 {
+    interpolate_column(&charge_pattern_table::FUEL, &charge_pattern_table::PATTERN, k, fuel)
 }
 
 fn median(mut values: Vec<f64>) -> Option<f64> {
@@ -356,6 +342,20 @@ impl PressureLoop {
         ratio
     }
 
+    /// Whether a cut-out is under way or ended less than `CUT_SETTLING` ago (the governor's
+    /// speed then holds its learned pattern: `SynchronousSpeed::sample`).
+    pub fn intervening(&self, time: f64) -> bool {
+        self.cut.is_some() || time < self.cut_ended + CUT_SETTLING
+    }
+
+    /// The calibration as it stands: each sensor's relative gain and each cylinder's TDC about
+    /// the mean of the calibrated cylinders (the loop's diagnostics).
+    pub fn calibration(&self) -> ([f64; CYLINDERS], [f64; CYLINDERS]) {
+        let calibrated: [bool; CYLINDERS] = std::array::from_fn(|k| self.calibrated[k] > 0);
+        let common = mean_of(&self.shift, &calibrated).unwrap_or(0.0);
+        (self.gain, std::array::from_fn(|k| if calibrated[k] { self.shift[k] - common } else { 0.0 }))
+    }
+
     /// Whether every active cylinder has had its cut-out (a fit, or three tries).
     fn cut_out_done(&self, active: &[bool; CYLINDERS]) -> bool {
         (0..CYLINDERS).all(|k| !active[k] || self.motored_fit[k].is_some() || self.cut_tries[k] >= CUT_TRIES)
@@ -363,7 +363,7 @@ impl PressureLoop {
 
     /// The cut-out calibration, one cylinder at a time: `cut_cycles` motored cycles each, fitted
     /// about TDC for its TDC and its sensor's gain (relative to the mean of the sensors).
-    fn cut_out(&mut self, time: f64, active: &[bool; CYLINDERS], s: &PressureSettings) {
+    fn cut_out(&mut self, time: f64, active: &[bool; CYLINDERS], fuel: f64, s: &PressureSettings) {
         match self.cut {
             Some(k) if self.cut_crossings > self.cut_cycles => {
                 let trace = self.motored.trace(k);
@@ -374,8 +374,10 @@ impl PressureLoop {
                     .and_then(|(base, _)| fit_polytrope_on(&trace, base, None, None, window, &s.analysis))
                     .filter(|f| f.condition <= s.condition_limit);
                 self.motored_boost[k] = self.motored.peg(k).map_or(0.0, |(_, boost)| boost);
+                self.motored_fuel[k] = fuel;
                 self.cut_tries[k] += 1;
                 self.cut = None;
+                self.cut_ended = time;
                 self.next_cut = time + s.cut_spacing;
                 if self.cut_out_done(active) {
                     self.calibrate_from_cut_outs(active, s);
@@ -403,8 +405,10 @@ impl PressureLoop {
         // half a minute, in which the boost may still drift
         let rises: [f64; CYLINDERS] = std::array::from_fn(|k| {
             let boost = self.motored_boost[k];
+            // with ideal sensors a cylinder's rise is the engine type's trapped pressure there
+            let charge = if s.charge_pattern { charge_pattern(k, self.motored_fuel[k]) } else { 1.0 };
             match self.motored_fit[k] {
-                Some(f) if active[k] && boost > 0.0 => f.rise_to(&s.analysis, tdc) / boost,
+                Some(f) if active[k] && boost > 0.0 => f.rise_to(&s.analysis, tdc) / boost / charge,
                 _ => 0.0,
             }
         });
@@ -420,18 +424,17 @@ impl PressureLoop {
                 self.calibrated[k] = CALIBRATION_MEMORY;
             }
         }
-        if s.gain_detrend {
-            detrend(&mut self.gain, &used);
-        }
     }
 
     /// The base task's part: shields inactive cylinders and, every interval while `running`,
     /// analyses the traces and steps ratios and trims. Returns a report when it stepped.
+    /// `fuel`: the governor's fuel demand per cylinder and cycle, kg.
     pub fn update(
         &mut self,
         time: f64,
         running: bool,
         active: &[bool; CYLINDERS],
+        fuel: f64,
         s: &PressureSettings,
     ) -> Option<PressureReport> {
         if (0..CYLINDERS).any(|k| !active[k] && (self.ratio[k] != 0.0 || self.trim[k] != 0.0)) {
@@ -440,7 +443,9 @@ impl PressureLoop {
         }
         if !running || self.frozen {
             self.next_step = f64::NAN;
-            self.cut = None;
+            if self.cut.take().is_some() {
+                self.cut_ended = time;
+            }
             self.next_cut = f64::NAN;
             if self.collecting {
                 self.trace.clear();
@@ -449,7 +454,7 @@ impl PressureLoop {
             return None;
         }
         if s.cut_cycles > 0 && !self.cut_out_done(active) {
-            self.cut_out(time, active, s);
+            self.cut_out(time, active, fuel, s);
             self.next_step = f64::NAN;
             if self.collecting {
                 self.trace.clear();
@@ -680,7 +685,7 @@ mod tests {
             cut_cycles: 0,
             cut_spacing: 0.1,
             motored_window: 100.0 * DEG,
-            gain_detrend: true,
+            charge_pattern: false,
         }
     }
 
@@ -702,7 +707,7 @@ mod tests {
                 (1.0 + gain[k]) * cycle.at(firing_angle(crank, k) - shift[k]) + 0.1e5 * k as f64
             });
             l.sample(crank, &p, 4.5e5, s.peg_window);
-            reports.extend(l.update(i as f64 * 1e-3, true, &[true; CYLINDERS], &s));
+            reports.extend(l.update(i as f64 * 1e-3, true, &[true; CYLINDERS], 5e-4, &s));
             assert!(l.cut.is_none() || s.cut_cycles > 0);
         }
         reports
@@ -729,22 +734,26 @@ mod tests {
         assert!(l.trim.iter().all(|t| t.abs() < 0.05 * DEG), "{:?}", l.trim);
     }
 
-    #[test]
-    fn cut_outs_give_tdc_and_gains_from_motored_cycles() {
-        // each cylinder in turn runs motored while it is cut out; the fit about TDC finds its
-        // TDC and gain, here at 9° samples within 0.02° and 0.1 %
-        let firing = Cycle::new(4.5e5, 6.0e3, -8.0 * DEG, 45.0 * DEG);
-        let motored = Cycle::new(4.5e5, 0.0, -8.0 * DEG, 45.0 * DEG);
-        let gain: [f64; CYLINDERS] = std::array::from_fn(|k| 0.006 * ((k * 7) % 9) as f64 - 0.024);
-        let shift: [f64; CYLINDERS] = std::array::from_fn(|k| 0.05 * DEG * ((k * 7) % 11) as f64 - 0.25 * DEG);
-        let s = PressureSettings { cut_cycles: 3, ..settings() };
+    /// Runs the cut-out calibration on synthetic cylinders whose sensors read `1 + gain[k]` of
+    /// the pressure, whose TDCs lie at `shift[k]` and whose trapped pressure is `charge[k]` of
+    /// the boost; returns the loop once every cut-out is done.
+    fn calibrated(
+        gain: &[f64; CYLINDERS],
+        shift: &[f64; CYLINDERS],
+        charge: &[f64; CYLINDERS],
+        s: &PressureSettings,
+    ) -> PressureLoop {
+        let firing: [Cycle; CYLINDERS] =
+            std::array::from_fn(|k| Cycle::new(4.5e5 * charge[k], 6.0e3, -8.0 * DEG, 45.0 * DEG));
+        let motored: [Cycle; CYLINDERS] =
+            std::array::from_fn(|k| Cycle::new(4.5e5 * charge[k], 0.0, -8.0 * DEG, 45.0 * DEG));
         let mut l = PressureLoop::default();
         let mut cut_seen = [false; CYLINDERS];
         for i in 0..(12.0 / 1e-3) as usize {
             let crank = (0.41 * DEG + i as f64 * 9.0 * DEG).rem_euclid(CYCLE);
             let command = l.command_ratio();
             let p: [f64; CYLINDERS] = std::array::from_fn(|k| {
-                let cycle = if command[k] == 0.0 { &motored } else { &firing };
+                let cycle = if command[k] == 0.0 { &motored[k] } else { &firing[k] };
                 (1.0 + gain[k]) * cycle.at(firing_angle(crank, k) - shift[k]) + 0.1e5 * k as f64
             });
             for k in 0..CYLINDERS {
@@ -752,14 +761,33 @@ mod tests {
                 assert!(command.iter().filter(|&&r| r == 0.0).count() <= 1, "one cylinder at a time");
             }
             l.sample(crank, &p, 4.5e5, s.peg_window);
-            l.update(i as f64 * 1e-3, true, &[true; CYLINDERS], &s);
+            l.update(i as f64 * 1e-3, true, &[true; CYLINDERS], FUEL, s);
         }
         assert!(cut_seen.iter().all(|&c| c), "{cut_seen:?}");
         assert!(l.cut_out_done(&[true; CYLINDERS]));
-        let mean_gain = gain.iter().map(|g| 1.0 + g).sum::<f64>() / CYLINDERS as f64;
-        // the trend along the banks is taken out of the gains (receiver pressure drop)
-        let mut expected: [f64; CYLINDERS] = std::array::from_fn(|k| (1.0 + gain[k]) / mean_gain);
-        detrend(&mut expected, &[true; CYLINDERS]);
+        l
+    }
+
+    const FUEL: f64 = 5e-4;
+
+    fn test_gains() -> [f64; CYLINDERS] {
+        std::array::from_fn(|k| 0.006 * ((k * 7) % 9) as f64 - 0.024)
+    }
+
+    fn relative(gain: &[f64; CYLINDERS]) -> [f64; CYLINDERS] {
+        let mean = gain.iter().map(|g| 1.0 + g).sum::<f64>() / CYLINDERS as f64;
+        std::array::from_fn(|k| (1.0 + gain[k]) / mean)
+    }
+
+    #[test]
+    fn cut_outs_give_tdc_and_gains_from_motored_cycles() {
+        // each cylinder in turn runs motored while it is cut out; the fit about TDC finds its
+        // TDC and gain, here at 9° samples within 0.02° and 0.1 %
+        let gain = test_gains();
+        let shift: [f64; CYLINDERS] = std::array::from_fn(|k| 0.05 * DEG * ((k * 7) % 11) as f64 - 0.25 * DEG);
+        let s = PressureSettings { cut_cycles: 3, ..settings() };
+        let l = calibrated(&gain, &shift, &[1.0; CYLINDERS], &s);
+        let expected = relative(&gain);
         let mean_shift = shift.iter().sum::<f64>() / CYLINDERS as f64;
         let fitted_mean = l.shift.iter().sum::<f64>() / CYLINDERS as f64;
         for k in 0..CYLINDERS {
@@ -767,6 +795,28 @@ mod tests {
             let d = (l.shift[k] - fitted_mean) - (shift[k] - mean_shift);
             assert!(d.abs() < 0.02 * DEG, "{k}: {}", d / DEG);
             assert!(l.motored_fit[k].is_some_and(|f| f.condition < 1e3), "{:?}", l.motored_fit[k]);
+        }
+    }
+
+    #[test]
+    fn the_engine_types_charge_pattern_is_not_read_as_sensor_gain() {
+        // cylinders trapping the calibrated pattern's pressure: with the pattern the gains come
+        // out as the sensors' own within 0.1 %; without it they carry the pattern
+        let gain = test_gains();
+        let charge: [f64; CYLINDERS] = std::array::from_fn(|k| charge_pattern(k, FUEL));
+        let with = calibrated(
+            &gain,
+            &[0.0; CYLINDERS],
+            &charge,
+            &PressureSettings { cut_cycles: 3, charge_pattern: true, ..settings() },
+        );
+        let without = calibrated(&gain, &[0.0; CYLINDERS], &charge, &PressureSettings { cut_cycles: 3, ..settings() });
+        let expected = relative(&gain);
+        for k in 0..CYLINDERS {
+            assert!((with.gain[k] - expected[k]).abs() < 1e-3, "{k}: {} vs {}", with.gain[k], expected[k]);
+            let read = expected[k] * charge[k] / (0..CYLINDERS).map(|j| expected[j] * charge[j]).sum::<f64>()
+                * CYLINDERS as f64;
+            assert!((without.gain[k] - read).abs() < 1e-3, "{k}: {} vs {}", without.gain[k], read);
         }
     }
 
@@ -789,7 +839,7 @@ mod tests {
                 }
             });
             l.sample(crank, &p, 4.5e5, s.peg_window);
-            if let Some(r) = l.update(i as f64 * 1e-3, true, &[true; CYLINDERS], &s) {
+            if let Some(r) = l.update(i as f64 * 1e-3, true, &[true; CYLINDERS], 5e-4, &s) {
                 if r.backed_off {
                     frozen_at = Some(i);
                     break;
@@ -801,7 +851,7 @@ mod tests {
         // the best measure was the first interval's, with ratio 1 everywhere
         assert!(l.ratio.iter().all(|&r| (r - 1.0).abs() < 1e-12), "{:?}", l.ratio);
         assert!(l.trim.iter().all(|&t| t.abs() < 1e-12));
-        assert!(l.update(100.0, true, &[true; CYLINDERS], &s).is_none());
+        assert!(l.update(100.0, true, &[true; CYLINDERS], 5e-4, &s).is_none());
     }
 
     #[test]
@@ -810,7 +860,7 @@ mod tests {
         l.trim[0] = 0.02;
         let mut active = [true; CYLINDERS];
         active[4] = false;
-        assert!(l.update(0.0, false, &active, &settings()).is_none());
+        assert!(l.update(0.0, false, &active, 5e-4, &settings()).is_none());
         assert_eq!(l.ratio[4], 0.0);
         assert_eq!(l.trim[4], 0.0);
         assert!((l.ratio.iter().sum::<f64>() - 19.0).abs() < 1e-9);

@@ -16,8 +16,14 @@ use crate::cycle_speed::CycleSpeed;
 const CYCLE: f64 = 4.0 * std::f64::consts::PI;
 /// Bins of the cycle: one per tooth of a 120-tooth ring (3°, two revolutions per cycle).
 const BINS: usize = 240;
-/// Weight of a new visit in a bin's learned ratio (about 20 visits to learn it).
-const LEARNING_WEIGHT: f64 = 0.05;
+/// Weight of a new visit in a bin's learned ratio over the first `SETTLED_AFTER` visits (about 20
+/// visits to learn it after a start), then the slower weight of the settled engine (about 100
+/// cycles, 8 s at rated): learning at the first rate for good lets the governor's own fuel
+/// modulation into the pattern it chases, and at part load that grows into a limit cycle at
+/// the cycle frequency (fuel swinging 0 to full, 50 % load).
+const FIRST_LEARNING_WEIGHT: f64 = 0.05;
+const LEARNING_WEIGHT: f64 = 0.01;
+const SETTLED_AFTER: u32 = 100;
 /// Visits of every bin before the learned ratios are used (the cycle mean stands in until then).
 const LEARNED_AFTER: u32 = 40;
 /// Relative band about the cycle mean within which the governor gets the cycle mean itself: a
@@ -43,16 +49,27 @@ impl Default for SynchronousSpeed {
 impl SynchronousSpeed {
     /// Takes the angle clock `crank_angle` (rad, [0, 4π)) and `tooth_speed` at `time`; returns
     /// the tooth speed without its learned periodic part (the cycle mean until learned).
-    pub fn sample(&mut self, time: f64, crank_angle: f64, tooth_speed: f64) -> f64 {
+    ///
+    /// `hold`: the controller itself is changing the pattern for a few cycles (a cylinder cut out
+    /// for the pressure loop's calibration): the bins neither learn that pattern nor let its
+    /// excursion through, and the cycle mean alone is returned. Otherwise the unlearned pattern
+    /// reaches the governor tooth by tooth, and at part load its fuel, modulated in step with the
+    /// cycle, keeps a pattern the bins chase a cycle late: a limit cycle at the cycle frequency
+    /// (fuel swinging 0 to full each cycle at 50 % load after twenty two-cycle cut-outs).
+    pub fn sample(&mut self, time: f64, crank_angle: f64, tooth_speed: f64, hold: bool) -> f64 {
         let mean = self.cycle.sample(time, crank_angle, tooth_speed);
         if !(mean > 1.0 && tooth_speed > 1.0) {
             return mean.max(tooth_speed);
+        }
+        if hold {
+            return mean;
         }
         let bin = ((crank_angle.rem_euclid(CYCLE) / CYCLE * BINS as f64) as usize).min(BINS - 1);
         let deviation = tooth_speed / mean - 1.0;
         let learned = self.visits[bin] >= LEARNED_AFTER;
         let cleaned = tooth_speed / (1.0 + self.ratio[bin]);
-        self.ratio[bin] += (deviation - self.ratio[bin]) * LEARNING_WEIGHT;
+        let weight = if self.visits[bin] < SETTLED_AFTER { FIRST_LEARNING_WEIGHT } else { LEARNING_WEIGHT };
+        self.ratio[bin] += (deviation - self.ratio[bin]) * weight;
         self.visits[bin] = self.visits[bin].saturating_add(1);
         if !learned {
             return mean;
@@ -89,7 +106,7 @@ mod tests {
             let speed = if t < 19.0 { omega } else { 0.95 * omega };
             angle += speed * step;
             let bin_angle = ((angle % CYCLE) / CYCLE * BINS as f64).floor() * CYCLE / BINS as f64;
-            let cleaned = s.sample(t, angle % CYCLE, speed * (1.0 + pattern(bin_angle)));
+            let cleaned = s.sample(t, angle % CYCLE, speed * (1.0 + pattern(bin_angle)), false);
             if (15.0..19.0).contains(&t) {
                 worst = worst.max((cleaned / omega - 1.0).abs());
             }

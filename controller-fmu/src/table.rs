@@ -23,6 +23,18 @@ pub fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
     ys[n - 1]
 }
 
+/// Column `k` of a table of rows by breakpoint (`rows[i]` at `xs[i]`), interpolated at `x`: a
+/// per-cylinder calibration keyed by the operating point.
+pub fn interpolate_column<const N: usize, const M: usize>(
+    xs: &[f64; N],
+    rows: &[[f64; M]; N],
+    k: usize,
+    x: f64,
+) -> f64 {
+    let column: [f64; N] = std::array::from_fn(|i| rows[i][k]);
+    interpolate(xs, &column, x)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

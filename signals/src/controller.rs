@@ -65,6 +65,20 @@ pub const SPEED_WORK_ESTIMATE: Signal = Signal::real(
     "The relative work excess of cylinder {cyl} that the crank speed's half orders alone imply over the last analysis interval (their speed_cv)",
 )
 .per_cylinder();
+pub const PRESSURE_GAIN_ESTIMATE: Signal = Signal::real(
+    "pressure_gain_estimate",
+    ONE,
+    1.0,
+    "Strategy 2's estimate of the gain of cylinder {cyl}'s pressure sensor relative to the mean of the sensors",
+)
+.per_cylinder();
+pub const PRESSURE_TDC_ESTIMATE: Signal = Signal::real(
+    "pressure_tdc_estimate",
+    RADIAN,
+    0.0,
+    "Strategy 2's estimate of where cylinder {cyl}'s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)",
+)
+.per_cylinder();
 pub const FUEL_DEMAND: Signal = Signal::real(
     "fuel_demand",
     KILOGRAM,
@@ -150,6 +164,8 @@ pub struct ControllerPorts {
     pub speed_order_error: Port,
     pub work_estimate: Port,
     pub speed_work_estimate: Port,
+    pub pressure_gain_estimate: Port,
+    pub pressure_tdc_estimate: Port,
 }
 
 pub const MODEL_INFO: ModelInfo = ModelInfo {
@@ -219,6 +235,8 @@ fn build() -> (Interface, ControllerPorts) {
         speed_order_error: b.add(SPEED_ORDER_ERROR, Causality::Local),
         work_estimate: b.add(WORK_ESTIMATE, Causality::Local),
         speed_work_estimate: b.add(SPEED_WORK_ESTIMATE, Causality::Local),
+        pressure_gain_estimate: b.add(PRESSURE_GAIN_ESTIMATE, Causality::Local),
+        pressure_tdc_estimate: b.add(PRESSURE_TDC_ESTIMATE, Causality::Local),
     };
     (b.build(), ports)
 }

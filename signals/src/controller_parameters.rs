@@ -311,20 +311,20 @@ pub const PRESSURE_CONDITION_LIMIT: Signal = Signal::real(
 pub const PRESSURE_TDC_CORRECTION: Signal = Signal::real(
     "pressure_tdc_correction",
     ONE,
-    0.0,
+    1.0,
     "Share of each cylinder's TDC shift from the compression fit (less the cylinders' mean) the pressure loop corrects its IMEP and CA50 by",
 )
 .range(0.0, 1.0);
 pub const PRESSURE_GAIN_CORRECTION: Signal = Signal::real(
     "pressure_gain_correction",
     ONE,
-    0.0,
+    1.0,
     "Share of each pressure sensor's relative gain error from the compression fit the pressure loop corrects its IMEP by",
 )
 .range(0.0, 1.0);
 pub const PRESSURE_CUT_CYCLES: Signal = Signal::integer(
     "pressure_cut_cycles",
-    0,
+    2,
     "Motored cycles of each cylinder's cut-out (in turn, once the pressure loop starts, its fuel shared by the others), from which its TDC and sensor gain are fitted (0: from the firing compression stroke instead)",
 )
 .range(0.0, 100.0);
@@ -342,10 +342,10 @@ pub const PRESSURE_MOTORED_WINDOW: Signal = Signal::real(
     "Half width about TDC of the window of the polytropic fit of a cut-out cylinder's motored cycles",
 )
 .range(10.0 * DEG, 140.0 * DEG);
-pub const PRESSURE_GAIN_DETREND: Signal = Signal::boolean(
-    "pressure_gain_detrend",
-    false,
-    "Take the linear trend along the banks out of the pressure sensors' relative gains (the receiver pressure drop reads as one; so does part of a random gain spread)",
+pub const PRESSURE_CHARGE_PATTERN: Signal = Signal::boolean(
+    "pressure_charge_pattern",
+    true,
+    "Refer the pressure sensors' relative gains to the engine type's pattern of trapped pressure across the cylinders (ECU calibration by fuel demand, recorded on balanced engines); off: to the mean of the cylinders",
 );
 
 /// Ports of the parameters in the controller's values.
@@ -411,7 +411,7 @@ pub struct ParameterPorts {
     pub pressure_cut_cycles: Port,
     pub pressure_cut_spacing: Port,
     pub pressure_motored_window: Port,
-    pub pressure_gain_detrend: Port,
+    pub pressure_charge_pattern: Port,
 }
 
 /// Adds every parameter (all tunable) to the controller's interface.
@@ -478,6 +478,6 @@ pub fn add_parameters(b: &mut InterfaceBuilder) -> ParameterPorts {
         pressure_cut_cycles: add(PRESSURE_CUT_CYCLES),
         pressure_cut_spacing: add(PRESSURE_CUT_SPACING),
         pressure_motored_window: add(PRESSURE_MOTORED_WINDOW),
-        pressure_gain_detrend: add(PRESSURE_GAIN_DETREND),
+        pressure_charge_pattern: add(PRESSURE_CHARGE_PATTERN),
     }
 }
