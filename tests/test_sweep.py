@@ -28,7 +28,13 @@ def spec(tmp_path_factory, engine_fmu, controller_fmu, native_master):
             "stop_time": 24.0,
             "window": 4.0,
             "injector_spread": 0.03,
-            "controller_parameters": {"exhaust_valid_delay": 4.0, "compensation_interval": 3.0, "pressure_interval": 2.0},
+            "controller_parameters": {
+                "exhaust_valid_delay": 4.0,
+                "compensation_interval": 3.0,
+                "pressure_interval": 2.0,
+                # the pressure loop's twenty cut-outs within 10 s
+                "pressure_cut_spacing": 0.2,
+            },
             "output": str(out / "results.csv"),
             "engine": engine_fmu,
             "controller": controller_fmu,

@@ -282,4 +282,6 @@ def test_a_short_real_run_gives_a_complete_row_per_variant(ran, tmp_path, capsys
     assert sweep.main(["table", spec["output"]]) == 0
     out = capsys.readouterr().out
     assert out.startswith("2 runs: 1 kind (pressure_sensor) × 1 engine × loads 100 % × strategies 0, 2; 30 s each")
-    assert out.count("| pressure_sensor |") == 2 + 2
+    # a row per strategy in the summary and in the summary by load
+    assert out.count("| pressure_sensor | 0 | 1 |") + out.count("| pressure_sensor | 2 | 1 |") == 2
+    assert out.count("| pressure_sensor | 100 % | 0 | 1 |") + out.count("| pressure_sensor | 100 % | 2 | 1 |") == 2

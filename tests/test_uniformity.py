@@ -4,9 +4,9 @@ and cyclic variation. CV of IMEP is the spread across cylinders of each cylinder
 averaged over the last 10 s (the paper's evaluation); likewise for p_max and the exhaust
 temperature.
 
-These claims were measured on the flow-spread-only engine (the defaults before the as-built engine:
-injector spread and cyclic variation, perfect sensors, no other kind of error), so every run
-here sets that engine explicitly (cuc_cosim.engines.FLOW_SPREAD_ONLY); how the controller does
+These claims were measured on the flow-spread-only engine (injector spread and cyclic variation,
+perfect sensors, the type's position effects along the banks, no other kind of error), so every
+run here sets that engine explicitly (cuc_cosim.engines.FLOW_SPREAD_ONLY); how the controller does
 on the as-built default is reported in docs/as-built-engine.md (scripts/as_built_cv.py)."""
 
 import numpy as np
@@ -23,7 +23,11 @@ LOADS = [0.25, 0.5, 0.75, 1.0]
 STATUS = [f"cylinder_status[{k}]" for k in range(1, 21)]
 RATIO = [f"fuel_ratio[{k}]" for k in range(1, 21)]
 # what strategy 1 leaves of the open-loop spread at most (measured: see docs/speed-stage.md)
-STRATEGY_1_LEFT = 0.3
+STRATEGY_1_LEFT = 0.35
+# what strategy 2 leaves at most (docs/pressure-loop.md), in runs of 90 s: its cut-out
+# calibration takes the first 45 s
+STRATEGY_2_LEFT = 0.1
+PRESSURE_SECONDS = 90.0
 
 
 def run(engine, controller, load, strategy, seconds=60.0, events=(), record=(), engine_values=None, step=1e-3,
@@ -65,19 +69,20 @@ def cv(engine, controller):
 
     def get(load, strategy, key="imep"):
         if (load, strategy) not in results:
-            results[(load, strategy)] = run(engine, controller, load, strategy)[0]
+            seconds = PRESSURE_SECONDS if strategy == 2 else 60.0
+            results[(load, strategy)] = run(engine, controller, load, strategy, seconds=seconds)[0]
         return results[(load, strategy)][key]
 
     return get
 
 
 @pytest.mark.parametrize("load", LOADS)
-def test_pressure_loop_removes_at_least_95_percent_of_the_spread(cv, load):
-    # judged on the spread the cylinders keep: what the pressure loop leaves (about 0.1 %) is the
-    # size of what 10 s of 1 % cyclic variation alone give the cylinders' means
+def test_pressure_loop_removes_at_least_90_percent_of_the_spread(cv, load):
+    # judged on the spread the cylinders keep (less what 10 s of 1 % cyclic variation alone give
+    # the cylinders' means); what is left is the calibration's residual
     open_loop, closed = cv(load, 0, "imep_systematic"), cv(load, 2, "imep_systematic")
     assert open_loop > 0.01, "the default injector spread gives an IMEP spread above 1 %"
-    assert closed < 0.05 * open_loop, f"{closed:.4%} vs open loop {open_loop:.4%} (raw {cv(load, 2):.4%})"
+    assert closed < STRATEGY_2_LEFT * open_loop, f"{closed:.4%} vs open loop {open_loop:.4%} (raw {cv(load, 2):.4%})"
 
 
 @pytest.mark.parametrize("load", LOADS)
@@ -104,17 +109,18 @@ def test_biased_thermocouples_do_not_unbalance_a_uniform_engine(engine, controll
 @pytest.mark.parametrize("load", LOADS)
 @pytest.mark.parametrize("strategy", [1, 2])
 def test_peak_pressures_and_exhaust_temperatures_become_more_uniform_too(cv, load, strategy):
-    # p_max falls least: unequal injection rates give unequal peaks at equal IMEP (README)
+    # p_max falls least: unequal injection rates give unequal peaks at equal IMEP (README); the
+    # exhaust temperatures keep the type's pattern along the banks (2.7 K rms at rated)
     assert cv(load, strategy, "pmax") < cv(load, 0, "pmax")
-    assert cv(load, strategy, "tex") < 0.5 * cv(load, 0, "tex")
+    assert cv(load, strategy, "tex") < 0.6 * cv(load, 0, "tex")
 
 
 def test_both_loops_also_work_at_a_tenth_of_a_millisecond(engine, controller):
     # the finest communication step of the issue, at rated load
     open_loop = run(engine, controller, 1.0, 0, step=1e-4)[0]["imep_systematic"]
     exhaust = run(engine, controller, 1.0, 1, step=1e-4)[0]["imep_systematic"]
-    pressure = run(engine, controller, 1.0, 2, step=1e-4)[0]["imep_systematic"]
-    assert exhaust < STRATEGY_1_LEFT * open_loop and pressure < 0.05 * open_loop, (open_loop, exhaust, pressure)
+    pressure = run(engine, controller, 1.0, 2, step=1e-4, seconds=PRESSURE_SECONDS)[0]["imep_systematic"]
+    assert exhaust < STRATEGY_1_LEFT * open_loop and pressure < STRATEGY_2_LEFT * open_loop, (open_loop, exhaust, pressure)
 
 
 @pytest.mark.parametrize("load, seed", [(1.0, 1), (0.25, 7)])

@@ -1,6 +1,6 @@
 """Engine parameter sets the tests and the demo name: the flow-spread-only engine the controller's
-uniformity figures were measured on before the as-built default, and the ideal
-engine the as-built tests disturb one cylinder at a time."""
+uniformity figures are measured on, and the ideal engine the as-built tests disturb one cylinder
+at a time."""
 
 from .metrics import CYLINDERS
 
@@ -9,8 +9,9 @@ def per_cylinder(name, value):
     return {f"{name}[{k}]": value for k in CYLINDERS}
 
 
-# every as-built kind but the injector flow spread (and the cyclic variation) at its ideal value:
-# the engine of the defaults before the as-built engine
+# every as-built kind but the injector flow spread (and the cyclic variation) at its ideal value;
+# the position effects along the banks stay, as on every engine of the type (the controller's
+# calibrations of exhaust temperature and trapped charge are the type's, recorded with them)
 FLOW_SPREAD_ONLY = {
     **per_cylinder("injector_delay", 0.0),
     **per_cylinder("nozzle_coking", 0.0),
@@ -26,10 +27,14 @@ FLOW_SPREAD_ONLY = {
     "pressure_sensor_noise": 0.0,
     "tooth_pitch_error": 0.0,
     "tooth_timing_jitter": 0.0,
+}
+
+# no cylinder differs from another: the flow-spread-only engine without its spread, its position
+# effects and cyclic variation
+IDEAL = {
+    **FLOW_SPREAD_ONLY,
+    **per_cylinder("injector_deviation", 0.0),
+    "cyclic_variation": 0.0,
     "receiver_pressure_drop": 0.0,
     "manifold_pressure_rise": 0.0,
 }
-
-# no cylinder differs from another: the flow-spread-only engine without its spread and without
-# cyclic variation
-IDEAL = {**FLOW_SPREAD_ONLY, **per_cylinder("injector_deviation", 0.0), "cyclic_variation": 0.0}

@@ -49,8 +49,8 @@ def write(path, settings, lines, rows, figures):
         "",
         f"![CV against load]({figures['21'].name})",
         "",
-        "The pressure loop's residual CV of IMEP (about 0.08 % in 60 s runs) is the metric's noise floor: 1 % cyclic "
-        "variation over the ~125 cycles of 10 s; the exhaust-temperature loop ends a few hundredths above it. The spread of p_max falls little above 25 % load with either loop, "
+        "The pressure loop's residual CV of IMEP (about 0.12 %) is close to the metric's noise floor: 1 % cyclic "
+        "variation over the ~125 cycles of 10 s; its cut-out calibration takes the first 45 s. The spread of p_max falls little above 25 % load with either loop, "
         "because injectors that flow more inject at a higher rate (README, 'The controller').",
         "",
     ]
