@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{117c352a-2861-25ac-6127-41df348f8c17}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{bc3356fa-297b-cdba-d1e4-d81e9ad87d7f}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -1312,6 +1312,66 @@
     </ScalarVariable>
     <ScalarVariable name="pressure_tdc_estimate[20]" valueReference="417" description="Strategy 2&apos;s estimate of where cylinder B10&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[1]" valueReference="418" description="Strategy 2&apos;s IMEP of cylinder A1 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[2]" valueReference="419" description="Strategy 2&apos;s IMEP of cylinder A2 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[3]" valueReference="420" description="Strategy 2&apos;s IMEP of cylinder A3 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[4]" valueReference="421" description="Strategy 2&apos;s IMEP of cylinder A4 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[5]" valueReference="422" description="Strategy 2&apos;s IMEP of cylinder A5 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[6]" valueReference="423" description="Strategy 2&apos;s IMEP of cylinder A6 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[7]" valueReference="424" description="Strategy 2&apos;s IMEP of cylinder A7 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[8]" valueReference="425" description="Strategy 2&apos;s IMEP of cylinder A8 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[9]" valueReference="426" description="Strategy 2&apos;s IMEP of cylinder A9 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[10]" valueReference="427" description="Strategy 2&apos;s IMEP of cylinder A10 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[11]" valueReference="428" description="Strategy 2&apos;s IMEP of cylinder B1 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[12]" valueReference="429" description="Strategy 2&apos;s IMEP of cylinder B2 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[13]" valueReference="430" description="Strategy 2&apos;s IMEP of cylinder B3 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[14]" valueReference="431" description="Strategy 2&apos;s IMEP of cylinder B4 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[15]" valueReference="432" description="Strategy 2&apos;s IMEP of cylinder B5 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[16]" valueReference="433" description="Strategy 2&apos;s IMEP of cylinder B6 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[17]" valueReference="434" description="Strategy 2&apos;s IMEP of cylinder B7 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[18]" valueReference="435" description="Strategy 2&apos;s IMEP of cylinder B8 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[19]" valueReference="436" description="Strategy 2&apos;s IMEP of cylinder B9 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_imep_estimate[20]" valueReference="437" description="Strategy 2&apos;s IMEP of cylinder B10 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

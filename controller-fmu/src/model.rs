@@ -407,6 +407,7 @@ impl ControllerModel {
                 let (gain, tdc) = self.pressure_loop.calibration();
                 v.reals_mut(p.pressure_gain_estimate).copy_from_slice(&gain);
                 v.reals_mut(p.pressure_tdc_estimate).copy_from_slice(&tdc);
+                v.reals_mut(p.pressure_imep_estimate).copy_from_slice(&self.pressure_loop.imep);
                 self.pressure_loop.command_ratio()
             }
             _ => [1.0; CYLINDERS],

@@ -231,6 +231,8 @@ pub struct PressureLoop {
     pub gain: [f64; CYLINDERS],
     /// each cylinder's fitted TDC on the nominal angle (common bias included), rad
     pub shift: [f64; CYLINDERS],
+    /// each cylinder's IMEP as the last step read it (0: not read), Pa
+    pub imep: [f64; CYLINDERS],
     calibrated: [u32; CYLINDERS],
     next_step: f64,
     best_measure: f64,
@@ -265,6 +267,7 @@ impl Default for PressureLoop {
             trim: [0.0; CYLINDERS],
             gain: [1.0; CYLINDERS],
             shift: [0.0; CYLINDERS],
+            imep: [0.0; CYLINDERS],
             calibrated: [0; CYLINDERS],
             next_step: f64::NAN,
             best_measure: f64::INFINITY,
@@ -463,6 +466,13 @@ impl PressureLoop {
             return None;
         }
         if self.next_step.is_nan() {
+            // the first interval after the cut-outs waits one interval: the last restored
+            // cylinder and the governor settle (an interval begun at once read 1.1 % CV of IMEP
+            // and 0.85° of CA50 spread on a uniform engine at 25 % load, which the loop's first
+            // steps then followed)
+            if time < self.cut_ended + s.compensation.interval {
+                return None;
+            }
             self.next_step = time + s.compensation.interval;
             self.trace.clear();
             self.collecting = true;
@@ -564,6 +574,7 @@ impl PressureLoop {
             return None;
         }
         let values: [f64; CYLINDERS] = std::array::from_fn(|k| imeps[k].unwrap_or(0.0));
+        self.imep = values;
         let cv = coefficient_of_variation(&values, &counted);
         let timed: [bool; CYLINDERS] = std::array::from_fn(|k| phasing[k].is_some());
         let angles: [f64; CYLINDERS] = std::array::from_fn(|k| phasing[k].unwrap_or(0.0));

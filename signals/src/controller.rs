@@ -79,6 +79,13 @@ pub const PRESSURE_TDC_ESTIMATE: Signal = Signal::real(
     "Strategy 2's estimate of where cylinder {cyl}'s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)",
 )
 .per_cylinder();
+pub const PRESSURE_IMEP_ESTIMATE: Signal = Signal::real(
+    "pressure_imep_estimate",
+    PASCAL,
+    0.0,
+    "Strategy 2's IMEP of cylinder {cyl} over its last interval, from the pressure trace with its TDC and gain corrected",
+)
+.per_cylinder();
 pub const FUEL_DEMAND: Signal = Signal::real(
     "fuel_demand",
     KILOGRAM,
@@ -166,6 +173,7 @@ pub struct ControllerPorts {
     pub speed_work_estimate: Port,
     pub pressure_gain_estimate: Port,
     pub pressure_tdc_estimate: Port,
+    pub pressure_imep_estimate: Port,
 }
 
 pub const MODEL_INFO: ModelInfo = ModelInfo {
@@ -237,6 +245,7 @@ fn build() -> (Interface, ControllerPorts) {
         speed_work_estimate: b.add(SPEED_WORK_ESTIMATE, Causality::Local),
         pressure_gain_estimate: b.add(PRESSURE_GAIN_ESTIMATE, Causality::Local),
         pressure_tdc_estimate: b.add(PRESSURE_TDC_ESTIMATE, Causality::Local),
+        pressure_imep_estimate: b.add(PRESSURE_IMEP_ESTIMATE, Causality::Local),
     };
     (b.build(), ports)
 }
