@@ -1,6 +1,7 @@
 """The controller's strategies on the as-built default engine against the flow-spread-only one:
-CV across cylinders of IMEP (and p_max, T_ex_gas) averaged over the last 10 s of a 60 s run at a
-1 ms step, as tests/test_uniformity.py measures it.
+CV across cylinders of IMEP (and p_max, T_ex_gas) averaged over the last 10 s of a 90 s run at a
+1 ms step (strategy 2 calibrates itself by cut-outs over the first 45 s), as
+tests/test_uniformity.py measures it.
 
     .venv/bin/python scripts/as_built_cv.py [LOAD ...]      (default: 1.0)
 """
@@ -20,7 +21,7 @@ def cvs(engine, controller, load, strategy, engine_values):
     pair.load = lambda t: load * RATED_TORQUE * min(t / 4.0, 1.0)
     names = {key: [f"{key}[{k}]" for k in range(1, 21)] for key in ("imep", "p_max", "T_ex_gas", "T_ex")}
     try:
-        pair.run(50.0)
+        pair.run(80.0)
         d = pair.run(10.0, record=[n for v in names.values() for n in v], every=5)
     finally:
         pair.free()

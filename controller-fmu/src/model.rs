@@ -293,8 +293,10 @@ impl ControllerModel {
                     ),
                 );
             }
+            // a cylinder the pressure loop has just cut out reads cold for the loop's own reason
+            let cut = |k: usize| strategy == 2 && self.pressure_loop.cut_recently(k, time);
             let candidates: [bool; CYLINDERS] =
-                std::array::from_fn(|k| !self.sensors.failed[k] && !self.misfire.misfiring[k]);
+                std::array::from_fn(|k| !self.sensors.failed[k] && !self.misfire.misfiring[k] && !cut(k));
             let (alarm, shutdown) = (self.misfire.alarm, self.misfire.shutdown);
             let misfires = self.misfire.detect(
                 &readings,

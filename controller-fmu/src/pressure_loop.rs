@@ -137,6 +137,9 @@ const CUT_TRIES: u32 = 3;
 /// After a cut-out, the time the governor's speed still holds: the restored cylinder's first
 /// cycles and the last injections commanded for the cut reach the shaft (two cycles at idle), s.
 const CUT_SETTLING: f64 = 0.3;
+/// After a cut-out, the time its cylinder's thermocouple takes to read its firing temperature
+/// again (three of the 3 s time constants of a sheathed thermocouple), s.
+const CUT_TEMPERATURE_RECOVERY: f64 = 10.0;
 
 #[derive(Debug, Clone, Copy)]
 pub struct PressureSettings {
@@ -256,6 +259,8 @@ pub struct PressureLoop {
     motored_fuel: [f64; CYLINDERS],
     cut_tries: [u32; CYLINDERS],
     cut_ended: f64,
+    /// when each cylinder's last cut-out ended, s
+    cut_end: [f64; CYLINDERS],
 }
 
 impl Default for PressureLoop {
@@ -287,6 +292,7 @@ impl Default for PressureLoop {
             motored_fuel: [0.0; CYLINDERS],
             cut_tries: [0; CYLINDERS],
             cut_ended: f64::NEG_INFINITY,
+            cut_end: [f64::NEG_INFINITY; CYLINDERS],
         }
     }
 }
@@ -351,6 +357,13 @@ impl PressureLoop {
         self.cut.is_some() || time < self.cut_ended + CUT_SETTLING
     }
 
+    /// Whether cylinder `k` is cut out now or was less than `CUT_TEMPERATURE_RECOVERY` ago: its
+    /// exhaust temperature reads low for the loop's own reason, which the misfire detection
+    /// must not take for a misfire.
+    pub fn cut_recently(&self, k: usize, time: f64) -> bool {
+        self.cut == Some(k) || self.cut_end.get(k).is_some_and(|&end| time < end + CUT_TEMPERATURE_RECOVERY)
+    }
+
     /// The calibration as it stands: each sensor's relative gain and each cylinder's TDC about
     /// the mean of the calibrated cylinders (the loop's diagnostics).
     pub fn calibration(&self) -> ([f64; CYLINDERS], [f64; CYLINDERS]) {
@@ -381,6 +394,7 @@ impl PressureLoop {
                 self.cut_tries[k] += 1;
                 self.cut = None;
                 self.cut_ended = time;
+                self.cut_end[k] = time;
                 self.next_cut = time + s.cut_spacing;
                 if self.cut_out_done(active) {
                     self.calibrate_from_cut_outs(active, s);
@@ -446,8 +460,9 @@ impl PressureLoop {
         }
         if !running || self.frozen {
             self.next_step = f64::NAN;
-            if self.cut.take().is_some() {
+            if let Some(k) = self.cut.take() {
                 self.cut_ended = time;
+                self.cut_end[k] = time;
             }
             self.next_cut = f64::NAN;
             if self.collecting {
@@ -807,6 +822,19 @@ mod tests {
             assert!(d.abs() < 0.02 * DEG, "{k}: {}", d / DEG);
             assert!(l.motored_fit[k].is_some_and(|f| f.condition < 1e3), "{:?}", l.motored_fit[k]);
         }
+    }
+
+    #[test]
+    fn a_cylinder_just_cut_out_is_known_as_such_while_its_thermocouple_recovers() {
+        let s = PressureSettings { cut_cycles: 3, ..settings() };
+        let l = calibrated(&[0.0; CYLINDERS], &[0.0; CYLINDERS], &[1.0; CYLINDERS], &s);
+        assert!(l.cut_end.iter().all(|e| e.is_finite()), "{:?}", l.cut_end);
+        let last = (0..CYLINDERS).max_by(|&a, &b| l.cut_end[a].total_cmp(&l.cut_end[b])).unwrap();
+        let end = l.cut_end[last];
+        assert!(l.cut_recently(last, end + 1.0));
+        assert!(!l.cut_recently(last, end + CUT_TEMPERATURE_RECOVERY + 0.1));
+        let first = (0..CYLINDERS).min_by(|&a, &b| l.cut_end[a].total_cmp(&l.cut_end[b])).unwrap();
+        assert!(!l.cut_recently(first, end + CUT_TEMPERATURE_RECOVERY + 0.1));
     }
 
     #[test]
