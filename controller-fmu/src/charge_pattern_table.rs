@@ -2,7 +2,7 @@
 //! scripts/pressure_calibration.py (do not edit): on balanced engines of the type with ideal
 //! pressure sensors (seeds 5..8), at rated speed and four loads, each cylinder's motored rise
 //! per unit of boost pressure relative to the mean of the cylinders (A1..A10, B1..B10).
-//! FUEL: the governor's fuel demand per cylinder and cycle over the cut-outs, kg.
+//! FUEL: the governor's fuel demand per cylinder and cycle over the runs, kg.
 
 #[rustfmt::skip]
 pub const FUEL: [f64; 4] = [2.237976e-04, 4.098407e-04, 5.983313e-04, 7.995090e-04];

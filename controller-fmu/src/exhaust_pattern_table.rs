@@ -2,7 +2,7 @@
 //! scripts/exhaust_calibration.py (do not edit): on balanced engines of the type (seeds 5..8),
 //! open loop at rated speed and four loads, each cylinder's steady exhaust temperature reading
 //! less the mean of the cylinders, K (A1..A10, B1..B10).
-//! FUEL: the governor's fuel demand per cylinder and cycle, kg.
+//! FUEL: the governor's fuel demand per cylinder and cycle over the runs, kg.
 
 #[rustfmt::skip]
 pub const FUEL: [f64; 4] = [2.237966e-04, 4.097376e-04, 5.978011e-04, 7.980516e-04];
