@@ -31,13 +31,11 @@ import numpy as np
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 from cuc_cosim import Pair, Unpacked  # noqa: E402
-from cuc_cosim.engines import per_cylinder  # noqa: E402
+from cuc_cosim import calibration  # noqa: E402
+from cuc_cosim.calibration import LOADS, rust_array  # noqa: E402
 from cuc_cosim.rating import RATED_TORQUE  # noqa: E402
 
-TABLES = ("injector_deviation", "injector_delay", "nozzle_coking", "port_flow_deviation", "tdc_offset",
-          "thermocouple_bias", "pressure_sensor_gain", "pressure_sensor_offset")
-BALANCED = {name: 0.0 for t in TABLES for name in per_cylinder(t, 0.0)} | {"seed": 5, "cyclic_variation": 0.01}
-LOADS = (0.25, 0.5, 0.75, 1.0)
+BALANCED = calibration.BALANCED | {"seed": 5}
 SEEDS = (5, 6, 7, 8, 9, 10)
 # the perturbations: a cylinder's work through its injector (4 % rich and lean), its TDC (0.5°)
 # and its charge through its valve flow (4 %); the last two are what other error kinds do to the
@@ -101,10 +99,6 @@ def calibrate(engine, controller, load):
     # its square root, which the stage adds to its noise
     design = float(np.mean(np.sum(x[:20] ** 2, axis=1)))
     return fuel, y0, spread, signature, speed, nuisance[:, :20], nuisance[:, 20:], design
-
-
-def rust_array(values):
-    return "[" + ", ".join(f"{v:.6e}" for v in values) + "]"
 
 
 def write(rows, speed):

@@ -93,10 +93,17 @@ impl TraceAccumulator {
         }
     }
 
+    /// Empties the sums: allocated once, zeroed in place after that.
     pub fn clear(&mut self) {
-        self.sum_pressure = vec![0.0; CYLINDERS * BINS];
-        self.sum_angle = vec![0.0; CYLINDERS * BINS];
-        self.count = vec![0; CYLINDERS * BINS];
+        if self.count.len() == CYLINDERS * BINS {
+            self.sum_pressure.fill(0.0);
+            self.sum_angle.fill(0.0);
+            self.count.fill(0);
+        } else {
+            self.sum_pressure = vec![0.0; CYLINDERS * BINS];
+            self.sum_angle = vec![0.0; CYLINDERS * BINS];
+            self.count = vec![0; CYLINDERS * BINS];
+        }
         self.peg_pressure = [0.0; CYLINDERS];
         self.peg_boost = [0.0; CYLINDERS];
         self.peg_count = [0; CYLINDERS];

@@ -13,12 +13,10 @@
 //! TDC shift is nearly collinear with the amplitude (and the exponent), so the ring's tooth errors
 //! in the sample angles (phase-locked at a 1 ms step) come out as TDC errors of 0.1–0.3°. With
 //! `pressure_cut_cycles` 0 the loop falls back on that compression fit.
-//!
-//! `ImepMeter` is the paper's baseline: ∮ p dV of the raw reading on the nominal angle.
 
 use serde::{Deserialize, Serialize};
 use signals::controller::ControllerPorts;
-use signals::cylinders::{firing_position, CYLINDERS};
+use signals::cylinders::CYLINDERS;
 use signals::Values;
 
 use crate::charge_pattern_table;
@@ -30,9 +28,6 @@ use crate::pressure_analysis::{
 use crate::table::interpolate_column;
 
 const PI: f64 = std::f64::consts::PI;
-const CYCLE: f64 = 4.0 * PI;
-/// Each cylinder's cycle is closed at BDC before compression (its own angle 540°).
-const CYCLE_BOUNDARY: f64 = 3.0 * std::f64::consts::PI;
 
 /// Nominal geometry the controller assumes (its parameters).
 #[derive(Debug, Clone, Copy)]
@@ -55,73 +50,6 @@ impl Geometry {
 
     pub fn displacement(&self) -> f64 {
         std::f64::consts::PI / 4.0 * self.bore * self.bore * self.stroke
-    }
-}
-
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct ImepMeter {
-    /// per cylinder: last sample's own angle, pressure and volume
-    last: [Option<(f64, f64, f64)>; CYLINDERS],
-    work: [f64; CYLINDERS],
-    /// whether the running integral started at a cycle boundary
-    complete: [bool; CYLINDERS],
-    /// IMEP of the last complete cycle, Pa
-    pub imep: [f64; CYLINDERS],
-    /// sums of complete cycles since the last `take_means`
-    sum: [f64; CYLINDERS],
-    count: [u32; CYLINDERS],
-}
-
-impl Default for ImepMeter {
-    fn default() -> Self {
-        ImepMeter {
-            last: [None; CYLINDERS],
-            work: [0.0; CYLINDERS],
-            complete: [false; CYLINDERS],
-            imep: [0.0; CYLINDERS],
-            sum: [0.0; CYLINDERS],
-            count: [0; CYLINDERS],
-        }
-    }
-}
-
-impl ImepMeter {
-    /// Takes one sample of every cylinder's pressure at shaft angle `crank_angle`.
-    pub fn sample(&mut self, crank_angle: f64, pressures: &[f64], g: &Geometry) {
-        for (k, &p) in pressures.iter().enumerate().take(CYLINDERS) {
-            let own = (crank_angle - firing_position(k) as f64 * CYCLE / CYLINDERS as f64).rem_euclid(CYCLE);
-            let volume = g.swept_volume(own);
-            if let Some((last_angle, last_p, last_volume)) = self.last[k] {
-                let crossed =
-                    last_angle < CYCLE_BOUNDARY && own >= CYCLE_BOUNDARY && own - last_angle < std::f64::consts::PI;
-                if crossed {
-                    // split the sample interval at the boundary (linear in angle)
-                    let f = (CYCLE_BOUNDARY - last_angle) / (own - last_angle);
-                    let p_edge = last_p + f * (p - last_p);
-                    let v_edge = g.swept_volume(CYCLE_BOUNDARY);
-                    self.work[k] += 0.5 * (last_p + p_edge) * (v_edge - last_volume);
-                    if self.complete[k] {
-                        self.imep[k] = self.work[k] / g.displacement();
-                        self.sum[k] += self.imep[k];
-                        self.count[k] += 1;
-                    }
-                    self.complete[k] = true;
-                    self.work[k] = 0.5 * (p_edge + p) * (volume - v_edge);
-                } else {
-                    self.work[k] += 0.5 * (last_p + p) * (volume - last_volume);
-                }
-            }
-            self.last[k] = Some((own, p, volume));
-        }
-    }
-
-    /// Mean IMEP of each cylinder over the complete cycles since the last call (None for a
-    /// cylinder without one), and a fresh start of the sums.
-    pub fn take_means(&mut self) -> [Option<f64>; CYLINDERS] {
-        let means = std::array::from_fn(|k| (self.count[k] > 0).then(|| self.sum[k] / self.count[k] as f64));
-        self.sum = [0.0; CYLINDERS];
-        self.count = [0; CYLINDERS];
-        means
     }
 }
 
@@ -258,7 +186,6 @@ pub struct PressureLoop {
     /// the governor's fuel demand at each cylinder's cut-out, kg (keys the charge pattern)
     motored_fuel: [f64; CYLINDERS],
     cut_tries: [u32; CYLINDERS],
-    cut_ended: f64,
     /// when each cylinder's last cut-out ended, s
     cut_end: [f64; CYLINDERS],
 }
@@ -291,7 +218,6 @@ impl Default for PressureLoop {
             motored_boost: [0.0; CYLINDERS],
             motored_fuel: [0.0; CYLINDERS],
             cut_tries: [0; CYLINDERS],
-            cut_ended: f64::NEG_INFINITY,
             cut_end: [f64::NEG_INFINITY; CYLINDERS],
         }
     }
@@ -354,7 +280,12 @@ impl PressureLoop {
     /// Whether a cut-out is under way or ended less than `CUT_SETTLING` ago (the governor's
     /// speed then holds its learned pattern: `SynchronousSpeed::sample`).
     pub fn intervening(&self, time: f64) -> bool {
-        self.cut.is_some() || time < self.cut_ended + CUT_SETTLING
+        self.cut.is_some() || time < self.last_cut_end() + CUT_SETTLING
+    }
+
+    /// When the last cut-out of any cylinder ended, s (−∞ before the first).
+    fn last_cut_end(&self) -> f64 {
+        self.cut_end.iter().copied().fold(f64::NEG_INFINITY, f64::max)
     }
 
     /// Whether cylinder `k` is cut out now or was less than `CUT_TEMPERATURE_RECOVERY` ago: its
@@ -393,7 +324,6 @@ impl PressureLoop {
                 self.motored_fuel[k] = fuel;
                 self.cut_tries[k] += 1;
                 self.cut = None;
-                self.cut_ended = time;
                 self.cut_end[k] = time;
                 self.next_cut = time + s.cut_spacing;
                 if self.cut_out_done(active) {
@@ -461,7 +391,6 @@ impl PressureLoop {
         if !running || self.frozen {
             self.next_step = f64::NAN;
             if let Some(k) = self.cut.take() {
-                self.cut_ended = time;
                 self.cut_end[k] = time;
             }
             self.next_cut = f64::NAN;
@@ -485,7 +414,7 @@ impl PressureLoop {
             // cylinder and the governor settle (an interval begun at once read 1.1 % CV of IMEP
             // and 0.85° of CA50 spread on a uniform engine at 25 % load, which the loop's first
             // steps then followed)
-            if time < self.cut_ended + s.compensation.interval {
+            if time < self.last_cut_end() + s.compensation.interval {
                 return None;
             }
             self.next_step = time + s.compensation.interval;
@@ -658,34 +587,7 @@ impl PressureLoop {
 mod tests {
     use super::*;
 
-    const GEOMETRY: Geometry = Geometry { bore: 0.17, stroke: 0.215, rod_ratio: 0.25 };
-
-    #[test]
-    fn imep_of_a_known_trace() {
-        // p = p0 + a·V_swept(θ) on compression/expansion, p0 elsewhere: ∮ p dV of such a loop
-        // is zero; a trace at +Δp during expansion only (θ in 0..π) gives IMEP = Δp exactly.
-        let mut meter = ImepMeter::default();
-        let dp = 20e5;
-        let step = 0.9f64.to_radians();
-        let mut angle: f64 = 0.0;
-        for _ in 0..(3.5 * 800.0) as usize {
-            let pressures: [f64; CYLINDERS] = std::array::from_fn(|k| {
-                let own = (angle - firing_position(k) as f64 * CYCLE / CYLINDERS as f64).rem_euclid(CYCLE);
-                let extra = if k == 3 { 2.0 } else { 1.0 };
-                2e5 + if own < std::f64::consts::PI { extra * dp } else { 0.0 }
-            });
-            meter.sample(angle.rem_euclid(CYCLE), &pressures, &GEOMETRY);
-            angle += step;
-        }
-        let means = meter.take_means();
-        for (k, mean) in means.iter().enumerate() {
-            let expected = if k == 3 { 2.0 * dp } else { dp };
-            let mean = mean.expect("a complete cycle");
-            // the step edges at TDC and BDC fall between samples: within one sample's work
-            assert!((mean - expected).abs() < 0.02 * expected, "{k}: {mean} vs {expected}");
-        }
-        assert!(meter.take_means().iter().all(|m| m.is_none()));
-    }
+    const CYCLE: f64 = 4.0 * PI;
 
     use crate::pressure_analysis::firing_angle;
     use crate::pressure_analysis::tests::{Cycle, DEG, SETTINGS};
