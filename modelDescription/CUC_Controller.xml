@@ -890,7 +890,7 @@
     <ScalarVariable name="work_cv_band" valueReference="276" description="Band of the cylinders&apos; work spread as strategy 1&apos;s speed stage and temperatures estimate it together: beyond it the fuel compensation starts even while speed_cv is within its band" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="thermocouple_plausibility_limit" valueReference="277" description="A thermocouple whose reading departs further than this from what its cylinder&apos;s work estimate implies is reported (cylinder_status 3) and weighted down" causality="parameter" variability="tunable">
+    <ScalarVariable name="thermocouple_plausibility_limit" valueReference="277" description="A thermocouple whose reading departs further than this from what its cylinder&apos;s work estimate implies, and without which the speed and temperatures are explained 100 times better, is reported (cylinder_status 3) and weighted down (an extra variance of 100 times this limit squared)" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" min="1.0" max="500.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="work_per_fuel_ratio" valueReference="278" description="Relative work a cylinder gains per unit of fuel ratio: the marginal efficiency of a longer injection against the mean&apos;s (the added fuel burns last, at a lower expansion ratio)" causality="parameter" variability="tunable">

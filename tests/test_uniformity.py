@@ -106,6 +106,20 @@ def test_biased_thermocouples_do_not_unbalance_a_uniform_engine(engine, controll
     assert all((d[r] == 1.0).all() for r in RATIO)
 
 
+@pytest.mark.parametrize("load", [0.5, 1.0])
+def test_one_thermocouple_far_off_is_status_3_and_the_others_still_balance(cv, engine, controller, load):
+    # one thermocouple 45 K high: the speed stage finds it an outlier of the fit, reports it and
+    # weights it down, and the loop balances the engine on the others (measured 0.42 % at 50 %
+    # load and 0.51 % at rated, of 1.75 and 1.66 %); with its bias taken as every reading's
+    # noise the loop moved no ratio at all
+    sensor = 5
+    on, d = run(engine, controller, load, 1, seconds=90.0, engine_values={f"thermocouple_bias[{sensor}]": 45.0},
+                record=STATUS)
+    assert d[f"cylinder_status[{sensor}]"][-1] == 3
+    assert all(not (d[f"cylinder_status[{k}]"] > 0).any() for k in range(1, 21) if k != sensor)
+    assert on["imep"] < STRATEGY_1_LEFT * cv(load, 0, "imep"), (on["imep"], cv(load, 0, "imep"))
+
+
 @pytest.mark.parametrize("load", LOADS)
 @pytest.mark.parametrize("strategy", [1, 2])
 def test_peak_pressures_and_exhaust_temperatures_become_more_uniform_too(cv, load, strategy):

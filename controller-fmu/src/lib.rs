@@ -21,6 +21,7 @@ pub mod speed_signature_table;
 pub mod speed_stage;
 pub mod synchronous_speed;
 pub mod table;
+pub mod tooth_spacing;
 pub mod work_estimate;
 
 pub use model::ControllerModel;

@@ -29,7 +29,8 @@ use crate::rail_control::RailControl;
 use crate::speed_stage::{observe, speed_cv, work_from_speed, SpeedObservation};
 use crate::synchronous_speed::SynchronousSpeed;
 use crate::table::{interpolate, interpolate_column};
-use crate::work_estimate::{fuse, TemperatureReading};
+use crate::tooth_spacing::ToothSpacing;
+use crate::work_estimate::{fuse, outlier, TemperatureReading};
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ControllerModel {
@@ -49,6 +50,9 @@ pub struct ControllerModel {
     /// the governor's speed: the tooth speed less its learned periodic part
     governor_speed: SynchronousSpeed,
     governed_speed: f64,
+    /// the ring's spacing errors behind each tooth, from the governor's learned pattern, for
+    /// the pressure samples' angles
+    tooth_spacing: ToothSpacing,
     sensors: SensorCheck,
     misfire: MisfireDetection,
     exhaust_loop: FuelCompensation,
@@ -66,8 +70,9 @@ pub struct ControllerModel {
 const TASK_TIME_TOLERANCE: f64 = 1e-9;
 /// Time constant of the governor's speed filter, s (15 teeth at rated).
 const GOVERNOR_SPEED_FILTER: f64 = 0.005;
-/// Plausibility weight of a thermocouple found implausible (its reading's variance × 100).
-const IMPLAUSIBLE_WEIGHT: f64 = 0.01;
+/// A thermocouple found implausible is weighted down: its reading carries an extra variance of
+/// this many times the squared plausibility limit (a standard deviation of 10 limits, 200 K).
+const IMPLAUSIBLE_VARIANCE: f64 = 100.0;
 
 impl Default for ControllerModel {
     fn default() -> Self {
@@ -82,6 +87,7 @@ impl Default for ControllerModel {
             balance: BalanceObserver::default(),
             governor_speed: SynchronousSpeed::default(),
             governed_speed: 0.0,
+            tooth_spacing: ToothSpacing::default(),
             sensors: SensorCheck::default(),
             misfire: MisfireDetection::default(),
             exhaust_loop: FuelCompensation::default(),
@@ -191,6 +197,9 @@ impl ControllerModel {
             );
         }
 
+        if v.integer(p.strategy) == 2 {
+            self.tooth_spacing.update(&self.governor_speed);
+        }
         let ratio = self.uniformity(v, time, governed.fuel, log);
         let map = map_settings(v, p);
         let rail_pressure = v.real(p.rail_pressure);
@@ -461,32 +470,31 @@ impl ControllerModel {
         let relative: [f64; CYLINDERS] = std::array::from_fn(|k| stats.deviation[k] / rise);
         self.balance.follow(fuel);
         let means = self.balance.add(obs, &relative, &stats.used, &offsets, eta);
+        let limit = v.real(q.thermocouple_plausibility_limit) / rise;
+        let implausible_variance = IMPLAUSIBLE_VARIANCE * limit * limit;
         let mut reading = TemperatureReading {
             relative: means.temperature,
             used: means.used,
-            weight: self.implausible.map(|i| if i { IMPLAUSIBLE_WEIGHT } else { 1.0 }),
+            extra_variance: self.implausible.map(|i| if i { implausible_variance } else { 0.0 }),
         };
         let Some(mut fused) = fuse(&means.speed, &reading) else {
             return ([0.0; CYLINDERS], f64::INFINITY);
         };
-        let limit = v.real(q.thermocouple_plausibility_limit) / rise;
-        let newly: [bool; CYLINDERS] =
-            std::array::from_fn(|k| stats.used[k] && !self.implausible[k] && fused.residual[k].abs() > limit);
-        if newly.iter().any(|&n| n) {
-            for k in (0..CYLINDERS).filter(|&k| newly[k]) {
-                self.implausible[k] = true;
-                reading.weight[k] = IMPLAUSIBLE_WEIGHT;
-            }
-            if log.wants(Status::Ok, "logEvents") {
-                log.info(
-                    "logEvents",
-                    &format!(
-                        "t = {time:.3} s: exhaust temperature implausible against the speed stage, cylinder {}",
-                        cylinder_names(&newly)
-                    ),
-                );
-            }
-            fused = fuse(&means.speed, &reading).unwrap_or(fused);
+        let mut newly = [false; CYLINDERS];
+        while let Some((k, alternative)) = outlier(&means.speed, &reading, &fused, limit, implausible_variance) {
+            self.implausible[k] = true;
+            newly[k] = true;
+            reading.extra_variance[k] = implausible_variance;
+            fused = alternative;
+        }
+        if newly.iter().any(|&n| n) && log.wants(Status::Ok, "logEvents") {
+            log.info(
+                "logEvents",
+                &format!(
+                    "t = {time:.3} s: exhaust temperature implausible against the speed stage, cylinder {}",
+                    cylinder_names(&newly)
+                ),
+            );
         }
         // the pattern now: the open-loop one moved by the ratios in force
         let work: [f64; CYLINDERS] = std::array::from_fn(|k| fused.work[k] + eta * offsets[k]);
@@ -542,7 +550,7 @@ impl Model for ControllerModel {
         // the pressure traces at every point, as the speed: 0.9° apart at 1e-4 s and rated
         if values.integer(p.strategy) == 2 {
             self.pressure_loop.sample(
-                values.real(p.crank_angle),
+                self.tooth_spacing.corrected(values.real(p.crank_angle)),
                 values.reals(p.cylinder_pressure),
                 values.real(p.boost_pressure),
                 values.real(p.parameters.pressure_peg_window),
@@ -559,7 +567,7 @@ impl Model for ControllerModel {
     }
 
     fn validate(&self) -> Result<(), String> {
-        if self.governor_speed.is_consistent() && self.orders.is_consistent() {
+        if self.governor_speed.is_consistent() && self.orders.is_consistent() && self.tooth_spacing.is_consistent() {
             Ok(())
         } else {
             Err("the restored controller state is malformed".into())

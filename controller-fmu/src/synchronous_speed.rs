@@ -80,6 +80,11 @@ impl SynchronousSpeed {
         mean + excursion.signum() * (excursion.abs() - band).max(0.0)
     }
 
+    /// Bin `bin`'s learned tooth speed over the cycle-mean speed, less 1 (None until learned).
+    pub fn learned_ratio(&self, bin: usize) -> Option<f64> {
+        (self.visits[bin] >= LEARNED_AFTER).then(|| self.ratio[bin])
+    }
+
     pub fn is_consistent(&self) -> bool {
         self.cycle.is_consistent() && self.ratio.len() == BINS && self.visits.len() == BINS
     }

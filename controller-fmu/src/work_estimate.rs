@@ -7,11 +7,11 @@
 //! work over the mean, less 1, at ratios 1; balance_observer.rs refers the measurements to it):
 //! - pattern x ~ N(0, σp²·P₀), P₀ the centring projection (the governor holds the total);
 //! - speed d = A·x + n, n ~ N(0, N) (speed_stage.rs);
-//! - temperatures t_k = α·x_k + c + e_k, e_k ~ N(0, σt²/w_k): a cylinder's reading over the
+//! - temperatures t_k = α·x_k + c + e_k, e_k ~ N(0, σt² + v_k): a cylinder's reading over the
 //!   mean per unit rise; α how much of a unit of work the temperature shows (a flow error heats
-//!   the exhaust less than its share of the rise), c the common level, w_k the plausibility
-//!   weight, e what makes a reading differ from its cylinder's work (thermocouple bias, the
-//!   exhaust heat of late combustion).
+//!   the exhaust less than its share of the rise), c the common level, e what makes a reading
+//!   differ from its cylinder's work (thermocouple bias, the exhaust heat of late combustion),
+//!   v_k the extra variance of a reading found implausible (0 for the others).
 //!
 //! σp, σt and α are found by maximizing the marginal likelihood of (d, t) on a grid (empirical
 //! Bayes: the speed gives the work's scale where it sees it), c by generalized least squares at
@@ -54,8 +54,10 @@ pub struct TemperatureReading {
     /// each reading less the mean of the used ones, over the rise per unit fuel
     pub relative: [f64; CYLINDERS],
     pub used: [bool; CYLINDERS],
-    /// plausibility weight of each reading (1 sound, small when implausible)
-    pub weight: [f64; CYLINDERS],
+    /// variance each reading carries beyond the fitted temperature noise (0 sound; large when
+    /// implausible: a fixed amount, not a multiple of σt², which a biased reading would otherwise
+    /// still drive up for all)
+    pub extra_variance: [f64; CYLINDERS],
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -67,6 +69,9 @@ pub struct Fused {
     pub scale: f64,
     /// each used reading less what the estimate implies (relative units; 0 when unused)
     pub residual: [f64; CYLINDERS],
+    /// the marginal log-likelihood of the measurements at the chosen grid point (comparable
+    /// between weightings of the same readings)
+    pub log_likelihood: f64,
 }
 
 struct Fit {
@@ -98,7 +103,7 @@ fn fit(
         let k = r.saturating_sub(COMPONENTS);
         match (r < COMPONENTS, t.used[k]) {
             (true, _) => 0.0,
-            (false, true) => temperature_sd * temperature_sd / t.weight[k].max(1e-6),
+            (false, true) => temperature_sd * temperature_sd + t.extra_variance[k],
             (false, false) => MISSING_VARIANCE,
         }
     });
@@ -148,7 +153,41 @@ pub fn fuse(obs: &SpeedObservation, t: &TemperatureReading) -> Option<Fused> {
     }
     let (f, pattern_sd, temperature_sd, scale) = best?;
     let residual = std::array::from_fn(|k| if t.used[k] { t.relative[k] - scale * f.x[k] - f.level } else { 0.0 });
-    Some(Fused { work: std::array::from_fn(|k| f.x[k]), pattern_sd, temperature_sd, scale, residual })
+    let log_likelihood = f.log_likelihood;
+    Some(Fused { work: std::array::from_fn(|k| f.x[k]), pattern_sd, temperature_sd, scale, residual, log_likelihood })
+}
+
+/// Log-likelihood gain that makes a reading an outlier: the measurements 100 times likelier with
+/// it weighted down than with it as one of the others. Measured: the reading furthest off gains
+/// nothing on a clean synthetic engine and 0.7 on the benchmark's flow-error engine 0 at rated
+/// load (injector −9 %); one thermocouple 45 K high on an engine of 1.7 % flow spread gains 9 at
+/// 50 % load and 6 at rated, one 25 K high only 3 at 50 % load (not found: the speed there does
+/// not tell the pattern from noise well enough).
+const OUTLIER_EVIDENCE: f64 = 4.6;
+
+/// The reading furthest from what its cylinder's estimate implies, if it is beyond `limit`
+/// (relative units) and the measurements are better explained with it weighted down (an extra
+/// variance `extra`) than with it as one of the others, with the fit that weights it down;
+/// readings already weighted down are not candidates. One reading's bias otherwise enters the
+/// fit as every reading's noise, and the temperatures lose their weight against the speed: on
+/// an engine with a 1.7 % flow spread and one thermocouple 25 K high the loop never moved a
+/// ratio. The limit alone would judge a spread the speed has not yet confirmed as faults: on a
+/// flow-error engine at rated load (injectors −9 … +8 %) it reported six of the most unequal
+/// cylinders at the first interval, and the loop left them (3.3 %).
+pub fn outlier(
+    obs: &SpeedObservation,
+    reading: &TemperatureReading,
+    fused: &Fused,
+    limit: f64,
+    extra: f64,
+) -> Option<(usize, Fused)> {
+    let k = (0..CYLINDERS)
+        .filter(|&k| reading.used[k] && reading.extra_variance[k] == 0.0 && fused.residual[k].abs() > limit)
+        .max_by(|&a, &b| fused.residual[a].abs().total_cmp(&fused.residual[b].abs()))?;
+    let mut trial = *reading;
+    trial.extra_variance[k] = extra;
+    let alternative = fuse(obs, &trial)?;
+    (alternative.log_likelihood - fused.log_likelihood > OUTLIER_EVIDENCE).then_some((k, alternative))
 }
 
 #[cfg(test)]
@@ -167,7 +206,7 @@ mod tests {
     }
 
     fn reading(relative: [f64; CYLINDERS]) -> TemperatureReading {
-        TemperatureReading { relative, used: [true; CYLINDERS], weight: [1.0; CYLINDERS] }
+        TemperatureReading { relative, used: [true; CYLINDERS], extra_variance: [0.0; CYLINDERS] }
     }
 
     fn pattern(seed: u64, sd: f64) -> [f64; CYLINDERS] {
@@ -227,5 +266,26 @@ mod tests {
         let worst = (0..CYLINDERS).max_by(|&a, &b| fused.residual[a].abs().total_cmp(&fused.residual[b].abs()));
         assert_eq!(worst, Some(7));
         assert!(fused.residual[7] > 0.02, "{}", fused.residual[7]);
+    }
+
+    /// One reading 8 % or 12 % off on an engine whose temperatures are otherwise right: it is
+    /// the outlier, and without it the estimate is the pattern; on the clean engine no reading is.
+    #[test]
+    fn one_gross_bias_is_an_outlier_and_the_others_keep_their_weight() {
+        let x = pattern(3, 0.017);
+        let noise = pattern(9, 0.002);
+        let (limit, extra) = (0.05, 100.0 * 0.05 * 0.05);
+        let clean: [f64; CYLINDERS] = std::array::from_fn(|k| x[k] + noise[k]);
+        let fused = fuse(&observation(&x), &reading(clean)).expect("fit");
+        assert!(outlier(&observation(&x), &reading(clean), &fused, 0.0, extra).is_none());
+        for gross in [0.08, 0.12] {
+            let mut t = clean;
+            t[4] += gross;
+            let fused = fuse(&observation(&x), &reading(t)).expect("fit");
+            let (k, without) = outlier(&observation(&x), &reading(t), &fused, limit, extra).expect("an outlier");
+            assert_eq!(k, 4);
+            let error: Vec<f64> = (0..CYLINDERS).map(|k| without.work[k] - x[k]).collect();
+            assert!(rms(&error) < 0.2 * rms(&x), "{gross}: {} of {}", rms(&error), rms(&x));
+        }
     }
 }

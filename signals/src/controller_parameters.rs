@@ -149,7 +149,7 @@ pub const THERMOCOUPLE_PLAUSIBILITY_LIMIT: Signal = Signal::real(
     "thermocouple_plausibility_limit",
     KELVIN,
     20.0,
-    "A thermocouple whose reading departs further than this from what its cylinder's work estimate implies is reported (cylinder_status 3) and weighted down",
+    "A thermocouple whose reading departs further than this from what its cylinder's work estimate implies, and without which the speed and temperatures are explained 100 times better, is reported (cylinder_status 3) and weighted down (an extra variance of 100 times this limit squared)",
 )
 .range(1.0, 500.0);
 pub const REGULATION_BAND: Signal = Signal::real(
