@@ -539,7 +539,9 @@ impl Model for ControllerModel {
         self.sample_speed(values, now);
         let p = ports();
         let hold = values.integer(p.strategy) == 2 && self.pressure_loop.intervening(now);
-        let speed = self.governor_speed.sample(now, values.real(p.crank_angle), values.real(p.crank_speed), hold);
+        let relearn = values.integer(p.strategy) == 2 && self.pressure_loop.relearning(now);
+        let speed =
+            self.governor_speed.sample(now, values.real(p.crank_angle), values.real(p.crank_speed), hold, relearn);
         // a light low-pass: the tooth speed moves in steps at its edges, which a task at every
         // point would otherwise differentiate one by one
         self.governed_speed = if self.governed_speed > 0.0 {

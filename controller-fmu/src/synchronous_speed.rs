@@ -56,7 +56,13 @@ impl SynchronousSpeed {
     /// reaches the governor tooth by tooth, and at part load its fuel, modulated in step with the
     /// cycle, keeps a pattern the bins chase a cycle late: a limit cycle at the cycle frequency
     /// (fuel swinging 0 to full each cycle at 50 % load after twenty two-cycle cut-outs).
-    pub fn sample(&mut self, time: f64, crank_angle: f64, tooth_speed: f64, hold: bool) -> f64 {
+    ///
+    /// `relearn`: the controller has just changed the pattern for good (a step of the pressure
+    /// loop's ratios and trims): the bins learn the new pattern while the governor gets the cycle
+    /// mean alone. Let through, the half-learned pattern set off bursts of the same limit cycle at
+    /// 25 % load (fuel's standard deviation within the cycle 10–20 % of its mean for 4 s, after a
+    /// step that moved the ratios by 0.1 %), which the loop's next interval read as a CA50 spread.
+    pub fn sample(&mut self, time: f64, crank_angle: f64, tooth_speed: f64, hold: bool, relearn: bool) -> f64 {
         let mean = self.cycle.sample(time, crank_angle, tooth_speed);
         if !(mean > 1.0 && tooth_speed > 1.0) {
             return mean.max(tooth_speed);
@@ -71,7 +77,7 @@ impl SynchronousSpeed {
         let weight = if self.visits[bin] < SETTLED_AFTER { FIRST_LEARNING_WEIGHT } else { LEARNING_WEIGHT };
         self.ratio[bin] += (deviation - self.ratio[bin]) * weight;
         self.visits[bin] = self.visits[bin].saturating_add(1);
-        if !learned {
+        if !learned || relearn {
             return mean;
         }
         // the cleaned speed's excursion beyond the band, added to the cycle mean
@@ -111,7 +117,7 @@ mod tests {
             let speed = if t < 19.0 { omega } else { 0.95 * omega };
             angle += speed * step;
             let bin_angle = ((angle % CYCLE) / CYCLE * BINS as f64).floor() * CYCLE / BINS as f64;
-            let cleaned = s.sample(t, angle % CYCLE, speed * (1.0 + pattern(bin_angle)), false);
+            let cleaned = s.sample(t, angle % CYCLE, speed * (1.0 + pattern(bin_angle)), false, false);
             if (15.0..19.0).contains(&t) {
                 worst = worst.max((cleaned / omega - 1.0).abs());
             }

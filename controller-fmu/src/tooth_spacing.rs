@@ -119,7 +119,7 @@ mod tests {
             theta += dtheta;
             t += step;
             let clock = (last % (2 * TEETH)) as f64 * PITCH + (tooth_speed * (t - last_edge_time)).min(PITCH);
-            speed.sample(t, clock, tooth_speed, false);
+            speed.sample(t, clock, tooth_speed, false, false);
         }
         spacing.update(&speed);
         // the truth less its firing-periodic part
