@@ -65,11 +65,6 @@ const CUT_TRIES: u32 = 3;
 /// After a cut-out, the time the governor's speed still holds: the restored cylinder's first
 /// cycles and the last injections commanded for the cut reach the shaft (two cycles at idle), s.
 const CUT_SETTLING: f64 = 0.3;
-/// After each step of the loop the governor's synchronous speed relearns its pattern without
-/// passing it on for this long, s (`SynchronousSpeed::sample`): one `pressure_interval`, so
-/// that while the loop steps the governor works on the cycle mean (a load step's dip is the same,
-/// 1447.5 r/min from 50 to 100 % load on the flow-spread-only engine).
-const STEP_RELEARNING: f64 = 4.0;
 /// After a cut-out, the time its cylinder's thermocouple takes to read its firing temperature
 /// again (three of the 3 s time constants of a sheathed thermocouple), s.
 const CUT_TEMPERATURE_RECOVERY: f64 = 10.0;
@@ -193,8 +188,11 @@ pub struct PressureLoop {
     cut_tries: [u32; CYLINDERS],
     /// when each cylinder's last cut-out ended, s
     cut_end: [f64; CYLINDERS],
-    /// time of the loop's last step, s
-    last_step: f64,
+    /// after each step the governor's synchronous speed relearns its pattern without passing it
+    /// on until this time, s, one interval later (`SynchronousSpeed::sample`): while the loop
+    /// steps the governor works on the cycle mean (a load step's dip is the same, 1447.5 r/min
+    /// from 50 to 100 % load on the flow-spread-only engine)
+    relearn_until: f64,
 }
 
 impl Default for PressureLoop {
@@ -226,7 +224,7 @@ impl Default for PressureLoop {
             motored_fuel: [0.0; CYLINDERS],
             cut_tries: [0; CYLINDERS],
             cut_end: [f64::NEG_INFINITY; CYLINDERS],
-            last_step: f64::NEG_INFINITY,
+            relearn_until: f64::NEG_INFINITY,
         }
     }
 }
@@ -291,9 +289,9 @@ impl PressureLoop {
         self.cut.is_some() || time < self.last_cut_end() + CUT_SETTLING
     }
 
-    /// Whether the loop stepped less than `STEP_RELEARNING` ago.
+    /// Whether the loop stepped less than an interval ago.
     pub fn relearning(&self, time: f64) -> bool {
-        time < self.last_step + STEP_RELEARNING
+        time < self.relearn_until
     }
 
     /// When the last cut-out of any cylinder ended, s (−∞ before the first).
@@ -439,7 +437,7 @@ impl PressureLoop {
             return None;
         }
         self.next_step = time + s.compensation.interval;
-        self.last_step = time;
+        self.relearn_until = self.next_step;
         let report = self.step(active, s);
         self.trace.clear();
         report
