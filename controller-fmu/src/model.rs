@@ -27,7 +27,7 @@ use crate::misfire::MisfireDetection;
 use crate::pressure_loop::{PressureLoop, PressureSettings};
 use crate::rail_control::RailControl;
 use crate::speed_stage::{observe, speed_cv, work_from_speed, SpeedObservation};
-use crate::synchronous_speed::SynchronousSpeed;
+use crate::synchronous_speed::{Learning, SynchronousSpeed};
 use crate::table::{interpolate, interpolate_column};
 use crate::tooth_spacing::ToothSpacing;
 use crate::work_estimate::{fuse, outlier, TemperatureReading};
@@ -538,10 +538,12 @@ impl Model for ControllerModel {
         let now = time + step;
         self.sample_speed(values, now);
         let p = ports();
-        let hold = values.integer(p.strategy) == 2 && self.pressure_loop.intervening(now);
-        let relearn = values.integer(p.strategy) == 2 && self.pressure_loop.relearning(now);
-        let speed =
-            self.governor_speed.sample(now, values.real(p.crank_angle), values.real(p.crank_speed), hold, relearn);
+        let learning = match values.integer(p.strategy) {
+            2 if self.pressure_loop.intervening(now) => Learning::Hold,
+            2 if self.pressure_loop.relearning(now) => Learning::Relearn,
+            _ => Learning::Follow,
+        };
+        let speed = self.governor_speed.sample(now, values.real(p.crank_angle), values.real(p.crank_speed), learning);
         // a light low-pass: the tooth speed moves in steps at its edges, which a task at every
         // point would otherwise differentiate one by one
         self.governed_speed = if self.governed_speed > 0.0 {

@@ -14,8 +14,30 @@ use serde::{Deserialize, Serialize};
 use crate::cycle_speed::CycleSpeed;
 
 const CYCLE: f64 = 4.0 * std::f64::consts::PI;
-/// Bins of the cycle: one per tooth of a 120-tooth ring (3°, two revolutions per cycle).
-const BINS: usize = 240;
+/// Teeth of the speed ring the ECU is configured for (3° pitch).
+pub const TEETH: usize = 120;
+/// Bins of the cycle: one per tooth, two revolutions per cycle (bin i + TEETH is tooth i again).
+const BINS: usize = 2 * TEETH;
+
+/// What the bins do with a sample, and what the governor gets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Learning {
+    /// learn, and pass the cleaned tooth speed's excursion on
+    Follow,
+    /// the controller itself is changing the pattern for a few cycles (a cylinder cut out for
+    /// the pressure loop's calibration): the bins neither learn that pattern nor let its
+    /// excursion through, and the cycle mean alone is returned. Otherwise the unlearned pattern
+    /// reaches the governor tooth by tooth, and at part load its fuel, modulated in step with the
+    /// cycle, keeps a pattern the bins chase a cycle late: a limit cycle at the cycle frequency
+    /// (fuel swinging 0 to full each cycle at 50 % load after twenty two-cycle cut-outs)
+    Hold,
+    /// the controller has just changed the pattern for good (a step of the pressure loop's
+    /// ratios and trims): the bins learn the new pattern while the governor gets the cycle mean
+    /// alone. Let through, the half-learned pattern set off bursts of the same limit cycle at 25 %
+    /// load (fuel's standard deviation within the cycle 10–20 % of its mean for 4 s, after a step
+    /// that moved the ratios by 0.1 %), which the loop's next interval read as a CA50 spread
+    Relearn,
+}
 /// Weight of a new visit in a bin's learned ratio over the first `SETTLED_AFTER` visits (about 20
 /// visits to learn it after a start), then the slower weight of the settled engine (about 100
 /// cycles, 8 s at rated): learning at the first rate for good lets the governor's own fuel
@@ -48,26 +70,14 @@ impl Default for SynchronousSpeed {
 
 impl SynchronousSpeed {
     /// Takes the angle clock `crank_angle` (rad, [0, 4π)) and `tooth_speed` at `time`; returns
-    /// the tooth speed without its learned periodic part (the cycle mean until learned).
-    ///
-    /// `hold`: the controller itself is changing the pattern for a few cycles (a cylinder cut out
-    /// for the pressure loop's calibration): the bins neither learn that pattern nor let its
-    /// excursion through, and the cycle mean alone is returned. Otherwise the unlearned pattern
-    /// reaches the governor tooth by tooth, and at part load its fuel, modulated in step with the
-    /// cycle, keeps a pattern the bins chase a cycle late: a limit cycle at the cycle frequency
-    /// (fuel swinging 0 to full each cycle at 50 % load after twenty two-cycle cut-outs).
-    ///
-    /// `relearn`: the controller has just changed the pattern for good (a step of the pressure
-    /// loop's ratios and trims): the bins learn the new pattern while the governor gets the cycle
-    /// mean alone. Let through, the half-learned pattern set off bursts of the same limit cycle at
-    /// 25 % load (fuel's standard deviation within the cycle 10–20 % of its mean for 4 s, after a
-    /// step that moved the ratios by 0.1 %), which the loop's next interval read as a CA50 spread.
-    pub fn sample(&mut self, time: f64, crank_angle: f64, tooth_speed: f64, hold: bool, relearn: bool) -> f64 {
+    /// the tooth speed without its learned periodic part (the cycle mean until learned, and
+    /// unless `learning` is `Follow`).
+    pub fn sample(&mut self, time: f64, crank_angle: f64, tooth_speed: f64, learning: Learning) -> f64 {
         let mean = self.cycle.sample(time, crank_angle, tooth_speed);
         if !(mean > 1.0 && tooth_speed > 1.0) {
             return mean.max(tooth_speed);
         }
-        if hold {
+        if learning == Learning::Hold {
             return mean;
         }
         let bin = ((crank_angle.rem_euclid(CYCLE) / CYCLE * BINS as f64) as usize).min(BINS - 1);
@@ -77,7 +87,7 @@ impl SynchronousSpeed {
         let weight = if self.visits[bin] < SETTLED_AFTER { FIRST_LEARNING_WEIGHT } else { LEARNING_WEIGHT };
         self.ratio[bin] += (deviation - self.ratio[bin]) * weight;
         self.visits[bin] = self.visits[bin].saturating_add(1);
-        if !learned || relearn {
+        if !learned || learning == Learning::Relearn {
             return mean;
         }
         // the cleaned speed's excursion beyond the band, added to the cycle mean
@@ -117,7 +127,7 @@ mod tests {
             let speed = if t < 19.0 { omega } else { 0.95 * omega };
             angle += speed * step;
             let bin_angle = ((angle % CYCLE) / CYCLE * BINS as f64).floor() * CYCLE / BINS as f64;
-            let cleaned = s.sample(t, angle % CYCLE, speed * (1.0 + pattern(bin_angle)), false, false);
+            let cleaned = s.sample(t, angle % CYCLE, speed * (1.0 + pattern(bin_angle)), Learning::Follow);
             if (15.0..19.0).contains(&t) {
                 worst = worst.max((cleaned / omega - 1.0).abs());
             }

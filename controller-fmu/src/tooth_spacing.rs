@@ -20,14 +20,14 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::synchronous_speed::SynchronousSpeed;
+use signals::cylinders::CYLINDERS;
 
-/// Teeth of the speed ring (3° pitch), as the synchronous speed's bins per revolution.
-const TEETH: usize = 120;
+use crate::synchronous_speed::{SynchronousSpeed, TEETH};
+
 /// Nominal angle between edges, rad.
 const PITCH: f64 = 2.0 * std::f64::consts::PI / TEETH as f64;
-/// Teeth per firing interval (720°/20 = 36°).
-const FIRING_TEETH: usize = 12;
+/// Teeth per firing interval (720°/20 = 36°: 12).
+const FIRING_TEETH: usize = 2 * TEETH / CYLINDERS;
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ToothSpacing {
@@ -119,7 +119,7 @@ mod tests {
             theta += dtheta;
             t += step;
             let clock = (last % (2 * TEETH)) as f64 * PITCH + (tooth_speed * (t - last_edge_time)).min(PITCH);
-            speed.sample(t, clock, tooth_speed, false, false);
+            speed.sample(t, clock, tooth_speed, crate::synchronous_speed::Learning::Follow);
         }
         spacing.update(&speed);
         // the truth less its firing-periodic part
