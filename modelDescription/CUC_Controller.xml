@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{bc3356fa-297b-cdba-d1e4-d81e9ad87d7f}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{c35be094-3ba9-5a18-40cf-876c46934ee3}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -965,412 +965,415 @@
     <ScalarVariable name="pressure_dead_band" valueReference="301" description="Relative IMEP deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.0002"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_compression_ratio" valueReference="302" description="Nominal compression ratio of the cylinder volume the pressure loop fits the compression polytrope on" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_start_band" valueReference="302" description="CV of the IMEP readings at or below which the pressure loop, once calibrated, leaves the ratios and trims alone: the readings&apos; own accuracy (their calibration and the ring&apos;s tooth errors, 0.10-0.16 % rms on uniform engines); the first interval above it starts the loop for good (0: start at once)" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.003"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_compression_ratio" valueReference="303" description="Nominal compression ratio of the cylinder volume the pressure loop fits the compression polytrope on" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="5.0" max="30.0" start="15.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_peg_window" valueReference="303" description="Half width about BDC before compression in which each pressure sensor is pegged against boost_pressure" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_peg_window" valueReference="304" description="Half width about BDC before compression in which each pressure sensor is pegged against boost_pressure" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.7853981633974483" start="0.17453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_fit_start" valueReference="304" description="Start of the compression window of the polytropic TDC and gain fit, before TDC (after inlet closing)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_fit_start" valueReference="305" description="Start of the compression window of the polytropic TDC and gain fit, before TDC (after inlet closing)" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0.17453292519943295" max="3.141592653589793" start="2.443460952792061"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_fit_end" valueReference="305" description="End of the compression window of the polytropic fit, before TDC (before the pilot injection)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_fit_end" valueReference="306" description="End of the compression window of the polytropic fit, before TDC (before the pilot injection)" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0.08726646259971647" max="1.5707963267948966" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_timing_gain" valueReference="306" description="Fraction of each cylinder&apos;s CA50 deviation from the mean corrected per pressure-loop step by its injection-timing trim (0: no trims)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_timing_gain" valueReference="307" description="Fraction of each cylinder&apos;s CA50 deviation from the mean corrected per pressure-loop step by its injection-timing trim (0: no trims)" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="2.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_max_trim" valueReference="307" description="Largest injection-timing trim of a cylinder (all its pulses) the pressure loop applies" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_max_trim" valueReference="308" description="Largest injection-timing trim of a cylinder (all its pulses) the pressure loop applies" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.17453292519943295" start="0.03490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_phasing_scale" valueReference="308" description="Standard deviation of CA50 the pressure loop&apos;s uniformity measure counts as much as 1 % CV of IMEP" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_phasing_scale" valueReference="309" description="Standard deviation of CA50 the pressure loop&apos;s uniformity measure counts as much as 1 % CV of IMEP" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="1.7453292519943296e-5" max="1.7453292519943295" start="0.017453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_condition_limit" valueReference="309" description="Largest condition number of a cylinder&apos;s scaled normal equations at which its polytropic fit is used" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_condition_limit" valueReference="310" description="Largest condition number of a cylinder&apos;s scaled normal equations at which its polytropic fit is used" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="1.0" max="1000000000000000.0" start="100000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_correction" valueReference="310" description="Share of each cylinder&apos;s TDC shift from the compression fit (less the cylinders&apos; mean) the pressure loop corrects its IMEP and CA50 by" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_tdc_correction" valueReference="311" description="Share of each cylinder&apos;s TDC shift from the compression fit (less the cylinders&apos; mean) the pressure loop corrects its IMEP and CA50 by" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_correction" valueReference="311" description="Share of each pressure sensor&apos;s relative gain error from the compression fit the pressure loop corrects its IMEP by" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_gain_correction" valueReference="312" description="Share of each pressure sensor&apos;s relative gain error from the compression fit the pressure loop corrects its IMEP by" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_cut_cycles" valueReference="312" description="Motored cycles of each cylinder&apos;s cut-out (in turn, once the pressure loop starts, its fuel shared by the others), from which its TDC and sensor gain are fitted (0: from the firing compression stroke instead)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_cut_cycles" valueReference="313" description="Motored cycles of each cylinder&apos;s cut-out (in turn, once the pressure loop starts, its fuel shared by the others), from which its TDC and sensor gain are fitted (0: from the firing compression stroke instead)" causality="parameter" variability="tunable">
       <Integer min="0" max="100" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_cut_spacing" valueReference="313" description="Time between the pressure loop&apos;s cylinder cut-outs (the exhaust thermocouples recover, so no misfire is flagged)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_cut_spacing" valueReference="314" description="Time between the pressure loop&apos;s cylinder cut-outs (the exhaust thermocouples recover, so no misfire is flagged)" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0.0" max="3600.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_motored_window" valueReference="314" description="Half width about TDC of the window of the polytropic fit of a cut-out cylinder&apos;s motored cycles" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_motored_window" valueReference="315" description="Half width about TDC of the window of the polytropic fit of a cut-out cylinder&apos;s motored cycles" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0.17453292519943295" max="2.443460952792061" start="1.7453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_charge_pattern" valueReference="315" description="Refer the pressure sensors&apos; relative gains to the engine type&apos;s pattern of trapped pressure across the cylinders (ECU calibration by fuel demand, recorded on balanced engines); off: to the mean of the cylinders" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_charge_pattern" valueReference="316" description="Refer the pressure sensors&apos; relative gains to the engine type&apos;s pattern of trapped pressure across the cylinders (ECU calibration by fuel demand, recorded on balanced engines); off: to the mean of the cylinders" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="task_period" valueReference="316" description="Period of the controller&apos;s base task, as an engine-control unit&apos;s 1 ms task: governor, injection map, rail control, exhaust-temperature analysis, misfire handling and compensation run at the first communication point at or after each period (at every point when the communication step is longer), while crank speed and angle are sampled at every communication point. 0: the task runs at every communication point" causality="parameter" variability="fixed">
+    <ScalarVariable name="task_period" valueReference="317" description="Period of the controller&apos;s base task, as an engine-control unit&apos;s 1 ms task: governor, injection map, rail control, exhaust-temperature analysis, misfire handling and compensation run at the first communication point at or after each period (at every point when the communication step is longer), while crank speed and angle are sampled at every communication point. 0: the task runs at every communication point" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="0.0" max="0.1" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="fuel_demand" valueReference="317" description="Fuel per cylinder and cycle demanded by the governor (before the ratios)" causality="local" variability="continuous">
+    <ScalarVariable name="fuel_demand" valueReference="318" description="Fuel per cylinder and cycle demanded by the governor (before the ratios)" causality="local" variability="continuous">
       <Real unit="kg" displayUnit="mg"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[1]" valueReference="318" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 1: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[1]" valueReference="319" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 1: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[2]" valueReference="319" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 2: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[2]" valueReference="320" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 2: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[3]" valueReference="320" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 3: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[3]" valueReference="321" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 3: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[4]" valueReference="321" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 4: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[4]" valueReference="322" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 4: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[5]" valueReference="322" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 5: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[5]" valueReference="323" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 5: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[6]" valueReference="323" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 6: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[6]" valueReference="324" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 6: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[7]" valueReference="324" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 7: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[7]" valueReference="325" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 7: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[8]" valueReference="325" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 8: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[8]" valueReference="326" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 8: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[9]" valueReference="326" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 9: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[9]" valueReference="327" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 9: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order[10]" valueReference="327" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 10: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order[10]" valueReference="328" description="The relative crank speed&apos;s half-order coefficients over the last analysis interval (tooth speed over its 720 deg mean, less 1, Fourier over the cycle&apos;s crank angle), component 10: 1 and 2 the cosine and sine part of order 0.5 per revolution, 3 and 4 of order 1.5, up to 9 and 10 of order 4.5" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[1]" valueReference="328" description="Standard error of speed_order[1] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[1]" valueReference="329" description="Standard error of speed_order[1] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[2]" valueReference="329" description="Standard error of speed_order[2] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[2]" valueReference="330" description="Standard error of speed_order[2] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[3]" valueReference="330" description="Standard error of speed_order[3] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[3]" valueReference="331" description="Standard error of speed_order[3] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[4]" valueReference="331" description="Standard error of speed_order[4] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[4]" valueReference="332" description="Standard error of speed_order[4] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[5]" valueReference="332" description="Standard error of speed_order[5] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[5]" valueReference="333" description="Standard error of speed_order[5] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[6]" valueReference="333" description="Standard error of speed_order[6] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[6]" valueReference="334" description="Standard error of speed_order[6] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[7]" valueReference="334" description="Standard error of speed_order[7] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[7]" valueReference="335" description="Standard error of speed_order[7] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[8]" valueReference="335" description="Standard error of speed_order[8] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[8]" valueReference="336" description="Standard error of speed_order[8] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[9]" valueReference="336" description="Standard error of speed_order[9] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[9]" valueReference="337" description="Standard error of speed_order[9] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_order_error[10]" valueReference="337" description="Standard error of speed_order[10] from the spread of its 8-cycle block means" causality="local" variability="continuous">
+    <ScalarVariable name="speed_order_error[10]" valueReference="338" description="Standard error of speed_order[10] from the spread of its 8-cycle block means" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[1]" valueReference="338" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A1 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[1]" valueReference="339" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A1 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[2]" valueReference="339" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A2 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[2]" valueReference="340" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A2 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[3]" valueReference="340" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A3 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[3]" valueReference="341" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A3 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[4]" valueReference="341" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A4 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[4]" valueReference="342" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A4 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[5]" valueReference="342" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A5 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[5]" valueReference="343" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A5 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[6]" valueReference="343" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A6 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[6]" valueReference="344" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A6 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[7]" valueReference="344" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A7 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[7]" valueReference="345" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A7 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[8]" valueReference="345" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A8 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[8]" valueReference="346" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A8 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[9]" valueReference="346" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A9 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[9]" valueReference="347" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A9 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[10]" valueReference="347" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A10 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[10]" valueReference="348" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder A10 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[11]" valueReference="348" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B1 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[11]" valueReference="349" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B1 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[12]" valueReference="349" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B2 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[12]" valueReference="350" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B2 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[13]" valueReference="350" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B3 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[13]" valueReference="351" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B3 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[14]" valueReference="351" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B4 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[14]" valueReference="352" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B4 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[15]" valueReference="352" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B5 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[15]" valueReference="353" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B5 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[16]" valueReference="353" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B6 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[16]" valueReference="354" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B6 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[17]" valueReference="354" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B7 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[17]" valueReference="355" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B7 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[18]" valueReference="355" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B8 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[18]" valueReference="356" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B8 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[19]" valueReference="356" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B9 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[19]" valueReference="357" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B9 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="work_estimate[20]" valueReference="357" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B10 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
+    <ScalarVariable name="work_estimate[20]" valueReference="358" description="Strategy 1&apos;s estimate at its last step of the relative work excess of cylinder B10 (speed stage fused with the exhaust temperatures)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[1]" valueReference="358" description="The relative work excess of cylinder A1 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[1]" valueReference="359" description="The relative work excess of cylinder A1 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[2]" valueReference="359" description="The relative work excess of cylinder A2 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[2]" valueReference="360" description="The relative work excess of cylinder A2 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[3]" valueReference="360" description="The relative work excess of cylinder A3 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[3]" valueReference="361" description="The relative work excess of cylinder A3 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[4]" valueReference="361" description="The relative work excess of cylinder A4 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[4]" valueReference="362" description="The relative work excess of cylinder A4 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[5]" valueReference="362" description="The relative work excess of cylinder A5 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[5]" valueReference="363" description="The relative work excess of cylinder A5 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[6]" valueReference="363" description="The relative work excess of cylinder A6 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[6]" valueReference="364" description="The relative work excess of cylinder A6 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[7]" valueReference="364" description="The relative work excess of cylinder A7 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[7]" valueReference="365" description="The relative work excess of cylinder A7 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[8]" valueReference="365" description="The relative work excess of cylinder A8 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[8]" valueReference="366" description="The relative work excess of cylinder A8 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[9]" valueReference="366" description="The relative work excess of cylinder A9 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[9]" valueReference="367" description="The relative work excess of cylinder A9 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[10]" valueReference="367" description="The relative work excess of cylinder A10 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[10]" valueReference="368" description="The relative work excess of cylinder A10 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[11]" valueReference="368" description="The relative work excess of cylinder B1 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[11]" valueReference="369" description="The relative work excess of cylinder B1 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[12]" valueReference="369" description="The relative work excess of cylinder B2 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[12]" valueReference="370" description="The relative work excess of cylinder B2 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[13]" valueReference="370" description="The relative work excess of cylinder B3 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[13]" valueReference="371" description="The relative work excess of cylinder B3 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[14]" valueReference="371" description="The relative work excess of cylinder B4 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[14]" valueReference="372" description="The relative work excess of cylinder B4 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[15]" valueReference="372" description="The relative work excess of cylinder B5 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[15]" valueReference="373" description="The relative work excess of cylinder B5 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[16]" valueReference="373" description="The relative work excess of cylinder B6 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[16]" valueReference="374" description="The relative work excess of cylinder B6 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[17]" valueReference="374" description="The relative work excess of cylinder B7 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[17]" valueReference="375" description="The relative work excess of cylinder B7 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[18]" valueReference="375" description="The relative work excess of cylinder B8 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[18]" valueReference="376" description="The relative work excess of cylinder B8 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[19]" valueReference="376" description="The relative work excess of cylinder B9 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[19]" valueReference="377" description="The relative work excess of cylinder B9 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_work_estimate[20]" valueReference="377" description="The relative work excess of cylinder B10 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
+    <ScalarVariable name="speed_work_estimate[20]" valueReference="378" description="The relative work excess of cylinder B10 that the crank speed&apos;s half orders alone imply over the last analysis interval (their speed_cv)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[1]" valueReference="378" description="Strategy 2&apos;s estimate of the gain of cylinder A1&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[1]" valueReference="379" description="Strategy 2&apos;s estimate of the gain of cylinder A1&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[2]" valueReference="379" description="Strategy 2&apos;s estimate of the gain of cylinder A2&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[2]" valueReference="380" description="Strategy 2&apos;s estimate of the gain of cylinder A2&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[3]" valueReference="380" description="Strategy 2&apos;s estimate of the gain of cylinder A3&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[3]" valueReference="381" description="Strategy 2&apos;s estimate of the gain of cylinder A3&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[4]" valueReference="381" description="Strategy 2&apos;s estimate of the gain of cylinder A4&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[4]" valueReference="382" description="Strategy 2&apos;s estimate of the gain of cylinder A4&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[5]" valueReference="382" description="Strategy 2&apos;s estimate of the gain of cylinder A5&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[5]" valueReference="383" description="Strategy 2&apos;s estimate of the gain of cylinder A5&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[6]" valueReference="383" description="Strategy 2&apos;s estimate of the gain of cylinder A6&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[6]" valueReference="384" description="Strategy 2&apos;s estimate of the gain of cylinder A6&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[7]" valueReference="384" description="Strategy 2&apos;s estimate of the gain of cylinder A7&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[7]" valueReference="385" description="Strategy 2&apos;s estimate of the gain of cylinder A7&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[8]" valueReference="385" description="Strategy 2&apos;s estimate of the gain of cylinder A8&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[8]" valueReference="386" description="Strategy 2&apos;s estimate of the gain of cylinder A8&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[9]" valueReference="386" description="Strategy 2&apos;s estimate of the gain of cylinder A9&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[9]" valueReference="387" description="Strategy 2&apos;s estimate of the gain of cylinder A9&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[10]" valueReference="387" description="Strategy 2&apos;s estimate of the gain of cylinder A10&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[10]" valueReference="388" description="Strategy 2&apos;s estimate of the gain of cylinder A10&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[11]" valueReference="388" description="Strategy 2&apos;s estimate of the gain of cylinder B1&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[11]" valueReference="389" description="Strategy 2&apos;s estimate of the gain of cylinder B1&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[12]" valueReference="389" description="Strategy 2&apos;s estimate of the gain of cylinder B2&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[12]" valueReference="390" description="Strategy 2&apos;s estimate of the gain of cylinder B2&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[13]" valueReference="390" description="Strategy 2&apos;s estimate of the gain of cylinder B3&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[13]" valueReference="391" description="Strategy 2&apos;s estimate of the gain of cylinder B3&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[14]" valueReference="391" description="Strategy 2&apos;s estimate of the gain of cylinder B4&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[14]" valueReference="392" description="Strategy 2&apos;s estimate of the gain of cylinder B4&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[15]" valueReference="392" description="Strategy 2&apos;s estimate of the gain of cylinder B5&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[15]" valueReference="393" description="Strategy 2&apos;s estimate of the gain of cylinder B5&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[16]" valueReference="393" description="Strategy 2&apos;s estimate of the gain of cylinder B6&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[16]" valueReference="394" description="Strategy 2&apos;s estimate of the gain of cylinder B6&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[17]" valueReference="394" description="Strategy 2&apos;s estimate of the gain of cylinder B7&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[17]" valueReference="395" description="Strategy 2&apos;s estimate of the gain of cylinder B7&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[18]" valueReference="395" description="Strategy 2&apos;s estimate of the gain of cylinder B8&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[18]" valueReference="396" description="Strategy 2&apos;s estimate of the gain of cylinder B8&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[19]" valueReference="396" description="Strategy 2&apos;s estimate of the gain of cylinder B9&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[19]" valueReference="397" description="Strategy 2&apos;s estimate of the gain of cylinder B9&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_gain_estimate[20]" valueReference="397" description="Strategy 2&apos;s estimate of the gain of cylinder B10&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_gain_estimate[20]" valueReference="398" description="Strategy 2&apos;s estimate of the gain of cylinder B10&apos;s pressure sensor relative to the mean of the sensors" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[1]" valueReference="398" description="Strategy 2&apos;s estimate of where cylinder A1&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[1]" valueReference="399" description="Strategy 2&apos;s estimate of where cylinder A1&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[2]" valueReference="399" description="Strategy 2&apos;s estimate of where cylinder A2&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[2]" valueReference="400" description="Strategy 2&apos;s estimate of where cylinder A2&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[3]" valueReference="400" description="Strategy 2&apos;s estimate of where cylinder A3&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[3]" valueReference="401" description="Strategy 2&apos;s estimate of where cylinder A3&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[4]" valueReference="401" description="Strategy 2&apos;s estimate of where cylinder A4&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[4]" valueReference="402" description="Strategy 2&apos;s estimate of where cylinder A4&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[5]" valueReference="402" description="Strategy 2&apos;s estimate of where cylinder A5&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[5]" valueReference="403" description="Strategy 2&apos;s estimate of where cylinder A5&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[6]" valueReference="403" description="Strategy 2&apos;s estimate of where cylinder A6&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[6]" valueReference="404" description="Strategy 2&apos;s estimate of where cylinder A6&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[7]" valueReference="404" description="Strategy 2&apos;s estimate of where cylinder A7&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[7]" valueReference="405" description="Strategy 2&apos;s estimate of where cylinder A7&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[8]" valueReference="405" description="Strategy 2&apos;s estimate of where cylinder A8&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[8]" valueReference="406" description="Strategy 2&apos;s estimate of where cylinder A8&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[9]" valueReference="406" description="Strategy 2&apos;s estimate of where cylinder A9&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[9]" valueReference="407" description="Strategy 2&apos;s estimate of where cylinder A9&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[10]" valueReference="407" description="Strategy 2&apos;s estimate of where cylinder A10&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[10]" valueReference="408" description="Strategy 2&apos;s estimate of where cylinder A10&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[11]" valueReference="408" description="Strategy 2&apos;s estimate of where cylinder B1&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[11]" valueReference="409" description="Strategy 2&apos;s estimate of where cylinder B1&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[12]" valueReference="409" description="Strategy 2&apos;s estimate of where cylinder B2&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[12]" valueReference="410" description="Strategy 2&apos;s estimate of where cylinder B2&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[13]" valueReference="410" description="Strategy 2&apos;s estimate of where cylinder B3&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[13]" valueReference="411" description="Strategy 2&apos;s estimate of where cylinder B3&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[14]" valueReference="411" description="Strategy 2&apos;s estimate of where cylinder B4&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[14]" valueReference="412" description="Strategy 2&apos;s estimate of where cylinder B4&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[15]" valueReference="412" description="Strategy 2&apos;s estimate of where cylinder B5&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[15]" valueReference="413" description="Strategy 2&apos;s estimate of where cylinder B5&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[16]" valueReference="413" description="Strategy 2&apos;s estimate of where cylinder B6&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[16]" valueReference="414" description="Strategy 2&apos;s estimate of where cylinder B6&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[17]" valueReference="414" description="Strategy 2&apos;s estimate of where cylinder B7&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[17]" valueReference="415" description="Strategy 2&apos;s estimate of where cylinder B7&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[18]" valueReference="415" description="Strategy 2&apos;s estimate of where cylinder B8&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[18]" valueReference="416" description="Strategy 2&apos;s estimate of where cylinder B8&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[19]" valueReference="416" description="Strategy 2&apos;s estimate of where cylinder B9&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[19]" valueReference="417" description="Strategy 2&apos;s estimate of where cylinder B9&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_tdc_estimate[20]" valueReference="417" description="Strategy 2&apos;s estimate of where cylinder B10&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_tdc_estimate[20]" valueReference="418" description="Strategy 2&apos;s estimate of where cylinder B10&apos;s TDC lies on its nominal crank angle, relative to the mean of the cylinders (positive: later)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[1]" valueReference="418" description="Strategy 2&apos;s IMEP of cylinder A1 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[1]" valueReference="419" description="Strategy 2&apos;s IMEP of cylinder A1 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[2]" valueReference="419" description="Strategy 2&apos;s IMEP of cylinder A2 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[2]" valueReference="420" description="Strategy 2&apos;s IMEP of cylinder A2 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[3]" valueReference="420" description="Strategy 2&apos;s IMEP of cylinder A3 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[3]" valueReference="421" description="Strategy 2&apos;s IMEP of cylinder A3 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[4]" valueReference="421" description="Strategy 2&apos;s IMEP of cylinder A4 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[4]" valueReference="422" description="Strategy 2&apos;s IMEP of cylinder A4 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[5]" valueReference="422" description="Strategy 2&apos;s IMEP of cylinder A5 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[5]" valueReference="423" description="Strategy 2&apos;s IMEP of cylinder A5 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[6]" valueReference="423" description="Strategy 2&apos;s IMEP of cylinder A6 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[6]" valueReference="424" description="Strategy 2&apos;s IMEP of cylinder A6 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[7]" valueReference="424" description="Strategy 2&apos;s IMEP of cylinder A7 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[7]" valueReference="425" description="Strategy 2&apos;s IMEP of cylinder A7 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[8]" valueReference="425" description="Strategy 2&apos;s IMEP of cylinder A8 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[8]" valueReference="426" description="Strategy 2&apos;s IMEP of cylinder A8 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[9]" valueReference="426" description="Strategy 2&apos;s IMEP of cylinder A9 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[9]" valueReference="427" description="Strategy 2&apos;s IMEP of cylinder A9 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[10]" valueReference="427" description="Strategy 2&apos;s IMEP of cylinder A10 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[10]" valueReference="428" description="Strategy 2&apos;s IMEP of cylinder A10 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[11]" valueReference="428" description="Strategy 2&apos;s IMEP of cylinder B1 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[11]" valueReference="429" description="Strategy 2&apos;s IMEP of cylinder B1 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[12]" valueReference="429" description="Strategy 2&apos;s IMEP of cylinder B2 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[12]" valueReference="430" description="Strategy 2&apos;s IMEP of cylinder B2 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[13]" valueReference="430" description="Strategy 2&apos;s IMEP of cylinder B3 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[13]" valueReference="431" description="Strategy 2&apos;s IMEP of cylinder B3 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[14]" valueReference="431" description="Strategy 2&apos;s IMEP of cylinder B4 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[14]" valueReference="432" description="Strategy 2&apos;s IMEP of cylinder B4 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[15]" valueReference="432" description="Strategy 2&apos;s IMEP of cylinder B5 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[15]" valueReference="433" description="Strategy 2&apos;s IMEP of cylinder B5 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[16]" valueReference="433" description="Strategy 2&apos;s IMEP of cylinder B6 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[16]" valueReference="434" description="Strategy 2&apos;s IMEP of cylinder B6 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[17]" valueReference="434" description="Strategy 2&apos;s IMEP of cylinder B7 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[17]" valueReference="435" description="Strategy 2&apos;s IMEP of cylinder B7 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[18]" valueReference="435" description="Strategy 2&apos;s IMEP of cylinder B8 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[18]" valueReference="436" description="Strategy 2&apos;s IMEP of cylinder B8 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[19]" valueReference="436" description="Strategy 2&apos;s IMEP of cylinder B9 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[19]" valueReference="437" description="Strategy 2&apos;s IMEP of cylinder B9 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_imep_estimate[20]" valueReference="437" description="Strategy 2&apos;s IMEP of cylinder B10 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
+    <ScalarVariable name="pressure_imep_estimate[20]" valueReference="438" description="Strategy 2&apos;s IMEP of cylinder B10 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
   </ModelVariables>

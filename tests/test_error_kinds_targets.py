@@ -4,7 +4,8 @@ which no part of the controller was tuned on; rated load, 90 s, the truth locals
 10 s): CV of IMEP at most 0.3 % on the TDC, pressure-sensor and as-built kinds, and on the
 as-built engine the CA50 spread cut by at least half of open loop's. The benchmark
 (docs/benchmark.md) reports every kind, load and engine; this keeps the kinds that broke the
-loop before its cut-out calibration (2.1, 1.9 and 2.7 % CV of IMEP) from breaking it again."""
+loop before its cut-out calibration (2.1, 1.9 and 2.7 % CV of IMEP) from breaking it again, and
+holds the loop to open loop on an engine that is uniform to begin with."""
 
 import pathlib
 
@@ -40,3 +41,28 @@ def test_the_pressure_loop_reaches_the_target_where_tdc_and_sensor_errors_misled
 def test_the_pressure_loop_evens_out_combustion_phasing_on_the_as_built_engine(rows):
     open_loop, closed = rows[("as_built", 0)]["ca50_sd"], rows[("as_built", 2)]["ca50_sd"]
     assert closed <= (1.0 - CA50_CUT) * open_loop, (open_loop, closed)
+
+
+# an engine the loop used to make worse (0.079 % open loop, 0.18 % closed: docs/pressure-loop.md):
+# thermocouple-bias engine 2 at 25 % load, whose pressure sensors and injectors are the type's
+UNIFORM = {"variant": 0, "kind": "thermocouple_bias", "engine": 2, "load": 0.25}
+# the metric's noise floor: the issue's "within 0.05 points"
+NOISE_FLOOR = 0.0005
+
+
+@pytest.fixture(scope="module")
+def uniform(engine_fmu, controller_fmu, native_master):
+    s = sweep.load_spec(ROOT / "scripts" / "sweeps" / "error_kinds_ci.json")
+    s.update({"engine": engine_fmu, "controller": controller_fmu, "cuc_master": native_master})
+    runs = {}
+    for name, strategy, parameters in (("open", 0, {}), ("loop", 2, {}), ("no band", 2, {"pressure_start_band": 0.0})):
+        runs[name] = sweep.run_variant({**s, "controller_parameters": parameters}, {**UNIFORM, "strategy": strategy})
+    return runs
+
+
+def test_on_a_uniform_engine_the_pressure_loop_reads_its_own_errors_and_moves_nothing(uniform):
+    loop, open_loop = uniform["loop"], uniform["open"]
+    assert loop["fuel_ratio_min"] == 1.0 and loop["fuel_ratio_max"] == 1.0, loop["fuel_ratios"]
+    assert loop["cv_imep"] <= open_loop["cv_imep"] + NOISE_FLOOR, (open_loop["cv_imep"], loop["cv_imep"])
+    # what the start band keeps it from: steps on its readings' errors
+    assert uniform["no band"]["cv_imep"] > open_loop["cv_imep"] + NOISE_FLOOR, uniform["no band"]

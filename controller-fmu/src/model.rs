@@ -411,7 +411,13 @@ impl ControllerModel {
                             r.ca50_spread.to_degrees(),
                             r.fitted,
                             r.condition,
-                            if r.backed_off { "; counter ran out, best ratios and trims held" } else { "" }
+                            if r.backed_off {
+                                "; counter ran out, best ratios and trims held"
+                            } else if r.within_start_band {
+                                "; within the start band, nothing moved"
+                            } else {
+                                ""
+                            }
                         ),
                     );
                 }

@@ -74,6 +74,8 @@ pub struct PressureSettings {
     pub compensation: CompensationSettings,
     /// relative IMEP deviation below which a ratio is not moved
     pub dead_band: f64,
+    /// CV of the IMEP readings at or below which the loop has not started
+    pub start_band: f64,
     pub analysis: AnalysisSettings,
     /// half width about BDC of the pegging window, rad
     pub peg_window: f64,
@@ -110,6 +112,7 @@ impl PressureSettings {
                 limit: v.integer(q.compensation_limit),
             },
             dead_band: v.real(q.pressure_dead_band),
+            start_band: v.real(q.pressure_start_band),
             analysis: AnalysisSettings {
                 geometry: Geometry {
                     bore: v.real(p.bore),
@@ -148,6 +151,8 @@ pub struct PressureReport {
     pub condition: f64,
     /// the counter ran out: the best ratios and trims are back and held
     pub backed_off: bool,
+    /// the readings were within the start band: nothing moved
+    pub within_start_band: bool,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -173,6 +178,10 @@ pub struct PressureLoop {
     without_improvement: i32,
     /// the counter ran out: the best state is held
     pub frozen: bool,
+    /// two intervals in a row read more than the start band: the loop steps from then on
+    pub started: bool,
+    /// the CV of the IMEP readings of the interval before, while not started
+    previous_cv: f64,
     /// cut-out calibration: the cylinder cut now, its BDC crossings since, its motored trace
     cut: Option<usize>,
     cut_cycles: u32,
@@ -188,10 +197,10 @@ pub struct PressureLoop {
     cut_tries: [u32; CYLINDERS],
     /// when each cylinder's last cut-out ended, s
     cut_end: [f64; CYLINDERS],
-    /// after each step the governor's synchronous speed relearns its pattern without passing it
-    /// on until this time, s, one interval later (`SynchronousSpeed::sample`): while the loop
-    /// steps the governor works on the cycle mean (a load step's dip is the same, 1447.5 r/min
-    /// from 50 to 100 % load on the flow-spread-only engine)
+    /// after each step and each cut-out the governor's synchronous speed relearns its pattern
+    /// without passing it on until this time, s, one interval later (`SynchronousSpeed::sample`):
+    /// while the loop steps the governor works on the cycle mean (a load step's dip is the same,
+    /// 1447.5 r/min from 50 to 100 % load on the flow-spread-only engine)
     relearn_until: f64,
 }
 
@@ -213,6 +222,8 @@ impl Default for PressureLoop {
             reference: f64::INFINITY,
             without_improvement: 0,
             frozen: false,
+            started: false,
+            previous_cv: 0.0,
             cut: None,
             cut_cycles: 0,
             cut_crossings: 0,
@@ -336,6 +347,12 @@ impl PressureLoop {
                 self.cut_tries[k] += 1;
                 self.cut = None;
                 self.cut_end[k] = time;
+                // between the cut-outs and for an interval after the last, the governor works on
+                // the cycle mean while its bins learn the restored pattern (followed tooth by
+                // tooth, the half-learned pattern set off bursts of the cycle-frequency limit
+                // cycle: fuel from 0 to 1.6 times its mean, 4 s after the last cut-out on TDC
+                // engine 1 at 25 % load, which the loop's first interval read as 9 % CV of IMEP)
+                self.relearn_until = time + s.compensation.interval;
                 self.next_cut = time + s.cut_spacing;
                 if self.cut_out_done(active) {
                     self.calibrate_from_cut_outs(active, s);
@@ -437,8 +454,10 @@ impl PressureLoop {
             return None;
         }
         self.next_step = time + s.compensation.interval;
-        self.relearn_until = self.next_step;
         let report = self.step(active, s);
+        if report.is_some_and(|r| !r.within_start_band) {
+            self.relearn_until = self.next_step;
+        }
         self.trace.clear();
         report
     }
@@ -550,7 +569,17 @@ impl PressureLoop {
             fits.iter().flatten().map(|f| f.condition).fold(0.0, f64::max)
         };
         let fitted = fits.iter().flatten().count();
-        let mut report = PressureReport { cv, ca50_spread, fitted, condition, backed_off: false };
+        let mut report =
+            PressureReport { cv, ca50_spread, fitted, condition, backed_off: false, within_start_band: false };
+        // a uniform engine reads its own calibration's errors: steps on them would make it worse.
+        // Two intervals in a row: the first after the cut-outs can still carry the last restored
+        // cylinder's settling (0.73 % against 0.30 % true on thermocouple engine 2 at 75 % load)
+        self.started |= s.start_band <= 0.0 || cv.min(self.previous_cv) > s.start_band;
+        self.previous_cv = cv;
+        if !self.started {
+            report.within_start_band = true;
+            return Some(report);
+        }
 
         // the measure judges the ratios and trims in force over the interval just analysed
         let measure = cv + 0.01 * ca50_spread / s.phasing_scale.max(1e-12);
@@ -614,6 +643,7 @@ mod tests {
                 limit: 3,
             },
             dead_band: 2e-4,
+            start_band: 0.0,
             analysis: SETTINGS,
             peg_window: 10.0 * DEG,
             timing_gain: 0.5,
@@ -746,6 +776,8 @@ mod tests {
         let last = (0..CYLINDERS).max_by(|&a, &b| l.cut_end[a].total_cmp(&l.cut_end[b])).unwrap();
         let end = l.cut_end[last];
         assert!(l.cut_recently(last, end + 1.0));
+        // the governor relearns its speed pattern for an interval after the last cut-out
+        assert!(l.relearning(end + 0.9 * s.compensation.interval));
         assert!(!l.cut_recently(last, end + CUT_TEMPERATURE_RECOVERY + 0.1));
         let first = (0..CYLINDERS).min_by(|&a, &b| l.cut_end[a].total_cmp(&l.cut_end[b])).unwrap();
         assert!(!l.cut_recently(first, end + CUT_TEMPERATURE_RECOVERY + 0.1));
@@ -805,6 +837,46 @@ mod tests {
         assert!(l.ratio.iter().all(|&r| (r - 1.0).abs() < 1e-12), "{:?}", l.ratio);
         assert!(l.trim.iter().all(|&t| t.abs() < 1e-12));
         assert!(l.update(100.0, true, &[true; CYLINDERS], 5e-4, &s).is_none());
+    }
+
+    /// Every cylinder the same cycle but `hot`, which burns `excess` more heat.
+    fn run_uneven(
+        l: &mut PressureLoop,
+        s: &PressureSettings,
+        hot: usize,
+        excess: f64,
+        seconds: f64,
+    ) -> Vec<PressureReport> {
+        let cycle = Cycle::new(4.5e5, 6.0e3, -8.0 * DEG, 45.0 * DEG);
+        let plant = Cycle::new(4.5e5, 6.0e3 * (1.0 + excess), -8.0 * DEG, 45.0 * DEG);
+        let mut reports = Vec::new();
+        for i in 0..(seconds / 1e-3) as usize {
+            let crank = (0.41 * DEG + i as f64 * 9.0 * DEG).rem_euclid(CYCLE);
+            let p: [f64; CYLINDERS] =
+                std::array::from_fn(|k| if k == hot { &plant } else { &cycle }.at(firing_angle(crank, k)));
+            l.sample(crank, &p, 4.5e5, s.peg_window);
+            reports.extend(l.update(i as f64 * 1e-3, true, &[true; CYLINDERS], 5e-4, s));
+        }
+        reports
+    }
+
+    #[test]
+    fn readings_within_the_start_band_move_nothing_and_two_above_it_start_the_loop() {
+        let s = PressureSettings { start_band: 3e-3, ..settings() };
+        // one cylinder 0.5 % high: a CV of the readings near 0.1 %, inside the band
+        let mut l = PressureLoop::default();
+        let reports = run_uneven(&mut l, &s, 6, 0.005, 3.0);
+        assert!(
+            reports.len() >= 5 && reports.iter().all(|r| r.within_start_band && r.cv < s.start_band),
+            "{reports:?}"
+        );
+        assert!(!l.started && l.ratio.iter().all(|&r| r == 1.0) && l.trim.iter().all(|&t| t == 0.0));
+        assert!(!l.relearning(3.0), "nothing moved, nothing to relearn");
+        // one 4 % high: the first interval above the band waits for the second, then it steps
+        let mut l = PressureLoop::default();
+        let reports = run_uneven(&mut l, &s, 6, 0.04, 1.0);
+        assert!(reports[0].within_start_band && reports[0].cv > s.start_band, "{reports:?}");
+        assert!(!reports[1].within_start_band && l.started && l.ratio[6] < 1.0, "{reports:?} {:?}", l.ratio);
     }
 
     #[test]

@@ -249,6 +249,13 @@ pub const PRESSURE_GAIN: Signal = Signal::real(
 pub const PRESSURE_DEAD_BAND: Signal =
     Signal::real("pressure_dead_band", ONE, 2e-4, "Relative IMEP deviation below which a cylinder is not compensated")
         .range(0.0, 1.0);
+pub const PRESSURE_START_BAND: Signal = Signal::real(
+    "pressure_start_band",
+    ONE,
+    3e-3,
+    "CV of the IMEP readings at or below which the pressure loop, once calibrated, leaves the ratios and trims alone: the readings' own accuracy (their calibration and the ring's tooth errors, 0.10-0.16 % rms on uniform engines); the first interval above it starts the loop for good (0: start at once)",
+)
+.range(0.0, 1.0);
 
 // ---- cylinder-pressure loop: trace analysis and timing (strategy 2) ---------------------------
 
@@ -398,6 +405,7 @@ pub struct ParameterPorts {
     pub pressure_interval: Port,
     pub pressure_gain: Port,
     pub pressure_dead_band: Port,
+    pub pressure_start_band: Port,
     pub pressure_compression_ratio: Port,
     pub pressure_peg_window: Port,
     pub pressure_fit_start: Port,
@@ -465,6 +473,7 @@ pub fn add_parameters(b: &mut InterfaceBuilder) -> ParameterPorts {
         pressure_interval: add(PRESSURE_INTERVAL),
         pressure_gain: add(PRESSURE_GAIN),
         pressure_dead_band: add(PRESSURE_DEAD_BAND),
+        pressure_start_band: add(PRESSURE_START_BAND),
         pressure_compression_ratio: add(PRESSURE_COMPRESSION_RATIO),
         pressure_peg_window: add(PRESSURE_PEG_WINDOW),
         pressure_fit_start: add(PRESSURE_FIT_START),
