@@ -965,7 +965,7 @@
     <ScalarVariable name="pressure_dead_band" valueReference="301" description="Relative IMEP deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.0002"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_start_band" valueReference="302" description="CV of the IMEP readings at or below which the pressure loop, once calibrated, leaves the ratios and trims alone: the readings&apos; own accuracy (their calibration and the ring&apos;s tooth errors, 0.10-0.16 % rms on uniform engines); the first interval above it starts the loop for good (0: start at once)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_start_band" valueReference="302" description="CV of the IMEP readings at or below which the pressure loop, once calibrated, leaves the ratios and trims alone: the readings&apos; own accuracy (their calibration and the ring&apos;s tooth errors, 0.10-0.16 % rms on uniform engines); two intervals in a row above it, or one above four times it, start the loop for good (0: start at once)" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.003"/>
     </ScalarVariable>
     <ScalarVariable name="pressure_compression_ratio" valueReference="303" description="Nominal compression ratio of the cylinder volume the pressure loop fits the compression polytrope on" causality="parameter" variability="tunable">

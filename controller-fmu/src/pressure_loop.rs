@@ -60,6 +60,8 @@ const IMPROVEMENT: f64 = 0.05;
 const CALIBRATION_MEMORY: u32 = 8;
 /// Relative gains outside this band are taken for a failed fit, not a sensor.
 const GAIN_BAND: f64 = 0.2;
+/// A CV of the IMEP readings this many times the start band starts the loop in one interval.
+const CLEAR_OF_BAND: f64 = 4.0;
 /// Cut-outs tried per cylinder before its calibration is given up.
 const CUT_TRIES: u32 = 3;
 /// After a cut-out, the time the governor's speed still holds: the restored cylinder's first
@@ -572,9 +574,11 @@ impl PressureLoop {
         let mut report =
             PressureReport { cv, ca50_spread, fitted, condition, backed_off: false, within_start_band: false };
         // a uniform engine reads its own calibration's errors: steps on them would make it worse.
-        // Two intervals in a row: the first after the cut-outs can still carry the last restored
-        // cylinder's settling (0.73 % against 0.30 % true on thermocouple engine 2 at 75 % load)
-        self.started |= s.start_band <= 0.0 || cv.min(self.previous_cv) > s.start_band;
+        // Near the band, two intervals in a row: the first after the cut-outs can still carry
+        // the last restored cylinder's settling (0.73 % against 0.30 % true on thermocouple
+        // engine 2 at 75 % load); far above it (flow errors read 2-4 %) one is enough
+        self.started |=
+            s.start_band <= 0.0 || cv > CLEAR_OF_BAND * s.start_band || cv.min(self.previous_cv) > s.start_band;
         self.previous_cv = cv;
         if !self.started {
             report.within_start_band = true;
@@ -872,11 +876,17 @@ mod tests {
         );
         assert!(!l.started && l.ratio.iter().all(|&r| r == 1.0) && l.trim.iter().all(|&t| t == 0.0));
         assert!(!l.relearning(3.0), "nothing moved, nothing to relearn");
-        // one 4 % high: the first interval above the band waits for the second, then it steps
+        // one 2.5 % high (CV near 0.55 %): the first interval above the band waits for the second,
+        // then it steps
         let mut l = PressureLoop::default();
-        let reports = run_uneven(&mut l, &s, 6, 0.04, 1.0);
+        let reports = run_uneven(&mut l, &s, 6, 0.025, 1.0);
         assert!(reports[0].within_start_band && reports[0].cv > s.start_band, "{reports:?}");
+        assert!(reports[0].cv < CLEAR_OF_BAND * s.start_band, "{reports:?}");
         assert!(!reports[1].within_start_band && l.started && l.ratio[6] < 1.0, "{reports:?} {:?}", l.ratio);
+        // one 10 % high (CV above 2 %): it steps at once
+        let mut l = PressureLoop::default();
+        let reports = run_uneven(&mut l, &s, 6, 0.1, 0.7);
+        assert!(!reports[0].within_start_band && l.ratio[6] < 1.0, "{reports:?} {:?}", l.ratio);
     }
 
     #[test]

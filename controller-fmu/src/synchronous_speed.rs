@@ -53,6 +53,20 @@ const LEARNED_AFTER: u32 = 40;
 /// governor's own action), and only a transient (a load step: the cycle mean lags it by about
 /// 1 % at rated) needs the tooth speed's quickness.
 const STEADY_BAND: f64 = 0.0015;
+/// How far below its angle a sample is binned, rad. When the next edge is overdue, the angle
+/// clock holds at that edge's nominal angle and the speed is still the last tooth's, as for
+/// every sample before that edge; binned by its angle alone (floor of an exact multiple of the
+/// pitch, either side by rounding) it was set against the next tooth's learned ratio, a pitch
+/// error's worth (about 1 %) beyond the band, and the governor's kick grew into a burst of the
+/// cycle-frequency limit cycle (thermocouple engine 4 of seed 7777 at 75 % load, open loop,
+/// 66.6 s: fuel from 0.6 to 1.3 times its mean within a cycle for half a second).
+const HELD_MARGIN: f64 = 1e-9;
+
+/// The bin of the tooth whose speed a sample at ECU angle `crank_angle` reads.
+fn bin_of(crank_angle: f64) -> usize {
+    let angle = (crank_angle - HELD_MARGIN).rem_euclid(CYCLE);
+    ((angle / CYCLE * BINS as f64) as usize).min(BINS - 1)
+}
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct SynchronousSpeed {
@@ -80,7 +94,7 @@ impl SynchronousSpeed {
         if learning == Learning::Hold {
             return mean;
         }
-        let bin = ((crank_angle.rem_euclid(CYCLE) / CYCLE * BINS as f64) as usize).min(BINS - 1);
+        let bin = bin_of(crank_angle);
         let deviation = tooth_speed / mean - 1.0;
         let learned = self.visits[bin] >= LEARNED_AFTER;
         let cleaned = tooth_speed / (1.0 + self.ratio[bin]);
@@ -109,6 +123,21 @@ impl SynchronousSpeed {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// An angle clock held at an edge reads the tooth before it, whichever way its nominal angle
+    /// rounds; angles within a tooth keep their bin, and the cycle's wrap its last bin.
+    #[test]
+    fn a_sample_held_at_the_next_edge_is_binned_with_the_tooth_before() {
+        let pitch = CYCLE / BINS as f64;
+        for last in [0usize, 1, 57, 219, 239] {
+            let held = ((last as f64 * pitch) + pitch).rem_euclid(CYCLE);
+            for angle in [held, f64::from_bits(held.to_bits() + 1), f64::from_bits(held.to_bits().max(1) - 1)] {
+                assert_eq!(bin_of(angle), last, "{last}: {angle}");
+            }
+            assert_eq!(bin_of(last as f64 * pitch + 0.5 * pitch), last);
+            assert_eq!(bin_of(last as f64 * pitch + 1e-6), last);
+        }
+    }
 
     /// A shaft at constant speed whose tooth speed reads a fixed pattern per bin (ring errors,
     /// half orders) of 1 % and more: once learned, the governor's speed is the true speed within

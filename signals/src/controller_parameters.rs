@@ -253,7 +253,7 @@ pub const PRESSURE_START_BAND: Signal = Signal::real(
     "pressure_start_band",
     ONE,
     3e-3,
-    "CV of the IMEP readings at or below which the pressure loop, once calibrated, leaves the ratios and trims alone: the readings' own accuracy (their calibration and the ring's tooth errors, 0.10-0.16 % rms on uniform engines); the first interval above it starts the loop for good (0: start at once)",
+    "CV of the IMEP readings at or below which the pressure loop, once calibrated, leaves the ratios and trims alone: the readings' own accuracy (their calibration and the ring's tooth errors, 0.10-0.16 % rms on uniform engines); two intervals in a row above it, or one above four times it, start the loop for good (0: start at once)",
 )
 .range(0.0, 1.0);
 

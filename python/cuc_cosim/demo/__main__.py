@@ -3,7 +3,7 @@
 dead injector under the exhaust-temperature strategy, and the strategy comparison at four loads
 (Figures 20 and 21). Prints what a classification society would ask for and the CV table, and
 writes the figures, OUT/cv_table.csv and OUT/report.md (OUT: --out, default out/). `--quick` runs
-the comparison for 60 s instead of 90 s. The FMUs (--engine, --controller) and the scenario files
+the comparison for 75 s instead of 90 s. The FMUs (--engine, --controller) and the scenario files
 of the first three (--scenarios, the checkout's master/scenarios) are given; the native master is
 --cuc-master, else $CUC_MASTER, else `cuc-master` on the PATH. scripts/demo gives the checkout's."""
 
@@ -20,7 +20,7 @@ SCENARIOS = ("start_and_idle", "load_steps", "dead_injector")
 
 def arguments(argv):
     parser = argparse.ArgumentParser(prog="python -m cuc_cosim.demo", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--quick", action="store_true", help="run the strategy comparison for 60 s instead of 90 s")
+    parser.add_argument("--quick", action="store_true", help="run the strategy comparison for 75 s instead of 90 s")
     parser.add_argument("--fmpy", action="store_true", help="run through fmpy (python -m cuc_cosim) instead of cuc-master")
     parser.add_argument("--engine", help="path of the engine FMU")
     parser.add_argument("--controller", help="path of the controller FMU")
@@ -33,7 +33,7 @@ def arguments(argv):
 def main(argv=None):
     args = arguments(argv)
     master = "fmpy" if args.fmpy else "native"
-    seconds = 60.0 if args.quick else 90.0
+    seconds = 75.0 if args.quick else 90.0
     out = pathlib.Path(args.out)
     try:
         engine = locations.fmu("engine", args.engine, "give --engine PATH")

@@ -1,7 +1,7 @@
 """The paper's comparison (Figure 21): for 25, 50, 75 and 100 % load and strategies 0, 1, 2, the
 cross-cylinder CV of IMEP, p_max and exhaust temperature, each cylinder averaged over the last
 10 s of a warm-start run at rated speed (90 s, of which the pressure loop's cut-out calibration
-takes the first 45 s; 60 s with the demo's --quick). Written as OUT/cv_table.csv (load in percent, CV as a fraction) and printed. The runs use the
+takes the first 45 s; 75 s with the demo's --quick). Written as OUT/cv_table.csv (load in percent, CV as a fraction) and printed. The runs use the
 flow-spread-only engine (cuc_cosim.engines), the engine these comparisons are made on; how the
 controller does on the as-built default: docs/as-built-engine.md."""
 
