@@ -22,14 +22,19 @@ CA50_CUT = 0.5
 
 
 @pytest.fixture(scope="module")
-def rows(engine_fmu, controller_fmu, native_master):
+def spec(engine_fmu, controller_fmu, native_master):
     s = sweep.load_spec(ROOT / "scripts" / "sweeps" / "error_kinds_ci.json")
     s.update({"engine": engine_fmu, "controller": controller_fmu, "cuc_master": native_master})
+    return s
+
+
+@pytest.fixture(scope="module")
+def rows(spec):
     wanted = {("tdc", 2), ("pressure_sensor", 2), ("as_built", 0), ("as_built", 2)}
     out = {}
-    for v in error_kinds.variants(s):
+    for v in error_kinds.variants(spec):
         if (v["kind"], v["strategy"]) in wanted:
-            out[(v["kind"], v["strategy"])] = sweep.run_variant(s, v)
+            out[(v["kind"], v["strategy"])] = sweep.run_variant(spec, v)
     return out
 
 
@@ -51,12 +56,10 @@ NOISE_FLOOR = 0.0005
 
 
 @pytest.fixture(scope="module")
-def uniform(engine_fmu, controller_fmu, native_master):
-    s = sweep.load_spec(ROOT / "scripts" / "sweeps" / "error_kinds_ci.json")
-    s.update({"engine": engine_fmu, "controller": controller_fmu, "cuc_master": native_master})
+def uniform(spec):
     runs = {}
     for name, strategy, parameters in (("open", 0, {}), ("loop", 2, {}), ("no band", 2, {"pressure_start_band": 0.0})):
-        runs[name] = sweep.run_variant({**s, "controller_parameters": parameters}, {**UNIFORM, "strategy": strategy})
+        runs[name] = sweep.run_variant({**spec, "controller_parameters": parameters}, {**UNIFORM, "strategy": strategy})
     return runs
 
 

@@ -180,8 +180,8 @@ pub struct PressureLoop {
     without_improvement: i32,
     /// the counter ran out: the best state is held
     pub frozen: bool,
-    /// two intervals in a row read more than the start band: the loop steps from then on
-    pub started: bool,
+    /// the readings left the start band (`step`): the loop steps from then on
+    started: bool,
     /// the CV of the IMEP readings of the interval before, while not started
     previous_cv: f64,
     /// cut-out calibration: the cylinder cut now, its BDC crossings since, its motored trace
