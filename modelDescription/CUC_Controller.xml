@@ -893,7 +893,7 @@
     <ScalarVariable name="thermocouple_plausibility_limit" valueReference="277" description="A thermocouple whose reading departs further than this from what its cylinder&apos;s work estimate implies, and without which the speed and temperatures are explained 100 times better, is reported (cylinder_status 3) and weighted down (an extra variance of 100 times this limit squared)" causality="parameter" variability="tunable">
       <Real unit="K" displayUnit="degC" min="1.0" max="500.0" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="work_per_fuel_ratio" valueReference="278" description="Relative work a cylinder gains per unit of fuel ratio: the marginal efficiency of a longer injection against the mean&apos;s (the added fuel burns last, at a lower expansion ratio)" causality="parameter" variability="tunable">
+    <ScalarVariable name="work_per_fuel_ratio" valueReference="278" description="Relative work a cylinder gains per unit of fuel ratio, as strategy 1 takes it until its own steps have identified it from the crank speed: the marginal efficiency of a longer injection against the mean&apos;s (the added fuel burns last, at a lower expansion ratio)" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.3" max="1.5" start="0.9"/>
     </ScalarVariable>
     <ScalarVariable name="regulation_band" valueReference="279" description="Relative speed deviation from the governor&apos;s reference beyond which compensation is held off" causality="parameter" variability="tunable">

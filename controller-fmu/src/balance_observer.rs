@@ -5,17 +5,20 @@
 //! A cylinder's fuel ratio moves both its work and its exhaust temperature, and not alike:
 //! shortening an injection removes its latest-burning fuel, which heats the exhaust more per unit
 //! of work than the rest. With q the ratios less their mean in force over an interval:
-//! - work x = x₀ + η·q, η the work a unit ratio moves (`work_per_fuel_ratio`, the injection's
-//!   marginal efficiency against the mean's, an engine-type calibration);
+//! - work x = x₀ + η·q, η the work a unit ratio moves (the injection's marginal efficiency
+//!   against the mean's);
 //! - temperatures t = x₀ + b + γ·q + c (b what the thermocouples read besides the work, c the
-//!   level), γ the temperature a unit ratio moves, identified from the temperatures' response to
-//!   the loop's own steps (least squares of their changes on the ratios' changes, from a prior of
-//!   γ = η until the ratios have moved);
+//!   level), γ the temperature a unit ratio moves;
 //! - speed d = A·(x₀ + η·q).
 //!
-//! So d − η·A·q and t − γ·q both observe the fixed x₀, and their means over the steps feed the
-//! fusion (work_estimate.rs); the current pattern is x₀ + η·q. A change of the operating point
-//! (fuel demand by more than a tenth) or of the shielded cylinders starts afresh.
+//! Both η and γ are identified from the loop's own steps, by least squares of the measurements'
+//! changes from one interval to the next on the ratios' changes: η from the speed's (Δd on A·Δq,
+//! weighted by the noise new in each interval; the engine's fixed half orders cancel), γ from
+//! the temperatures'. Each starts from a prior (η: `work_per_fuel_ratio`, an engine-type
+//! estimate; γ: η) until the ratios have moved. So d − η·A·q and t − γ·q both observe the fixed
+//! x₀, and their means over the steps feed the fusion (work_estimate.rs); the current pattern is
+//! x₀ + η·q. A change of the operating point (fuel demand by more than a tenth) or of the
+//! shielded cylinders starts afresh.
 
 use serde::{Deserialize, Serialize};
 use signals::cylinders::CYLINDERS;
@@ -25,6 +28,12 @@ use crate::speed_stage::{Components, SpeedObservation, Work};
 
 /// Weight of γ's prior, in the units of Σ(Δq)² (a 0.5 % move of every cylinder).
 const GAMMA_PRIOR_WEIGHT: f64 = CYLINDERS as f64 * 0.005 * 0.005;
+/// Weight of η's prior: the inverse of its variance, a standard deviation of 0.2 (the speed's
+/// information on η is in the same units: Σ (A·Δq)ᵀ V⁻¹ (A·Δq)).
+const ETA_PRIOR_WEIGHT: f64 = 1.0 / (0.2 * 0.2);
+/// The range η's estimate is held to: a longer injection always adds work, never more than its
+/// share of the mean's.
+const ETA_RANGE: (f64, f64) = (0.5, 1.1);
 /// Relative change of the fuel demand that starts the observer afresh.
 const OPERATING_POINT_CHANGE: f64 = 0.1;
 
@@ -34,13 +43,26 @@ pub struct BalanceObserver {
     fuel: f64,
     steps: u32,
     speed_sum: [f64; COMPONENTS],
+    /// Σ A·q over the steps: the speed the loop's own moves make per unit η
+    moved_sum: [f64; COMPONENTS],
     temperature_sum: [f64; CYLINDERS],
     ratio_sum: [f64; CYLINDERS],
     readings: [u32; CYLINDERS],
-    /// the last step's temperatures and ratio offsets (for γ), and which were used
-    last: Option<([f64; CYLINDERS], [f64; CYLINDERS], [bool; CYLINDERS])>,
+    /// the last step's measurements and ratio offsets (for η and γ)
+    last: Option<LastStep>,
     gamma_numerator: f64,
     gamma_denominator: f64,
+    eta_numerator: f64,
+    eta_denominator: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct LastStep {
+    temperature: [f64; CYLINDERS],
+    used: [bool; CYLINDERS],
+    ratio: [f64; CYLINDERS],
+    speed: [f64; COMPONENTS],
+    speed_noise: [f64; COMPONENTS],
 }
 
 /// The open-loop-referred means the fusion takes.
@@ -51,6 +73,7 @@ pub struct OpenLoopMeans {
     pub temperature: [f64; CYLINDERS],
     pub used: [bool; CYLINDERS],
     pub gamma: f64,
+    pub eta: f64,
 }
 
 impl BalanceObserver {
@@ -69,28 +92,58 @@ impl BalanceObserver {
         (self.gamma_numerator + GAMMA_PRIOR_WEIGHT * eta) / (self.gamma_denominator + GAMMA_PRIOR_WEIGHT)
     }
 
+    pub fn eta(&self, prior: f64) -> f64 {
+        let eta = (self.eta_numerator + ETA_PRIOR_WEIGHT * prior) / (self.eta_denominator + ETA_PRIOR_WEIGHT);
+        eta.clamp(ETA_RANGE.0, ETA_RANGE.1)
+    }
+
+    /// Adds one step's changes to the least squares of η (speed) and γ (temperatures).
+    fn learn(
+        &mut self,
+        obs: &SpeedObservation,
+        temperature: &[f64; CYLINDERS],
+        used: &[bool; CYLINDERS],
+        q: &[f64; CYLINDERS],
+    ) {
+        if let Some(last) = &self.last {
+            for k in (0..CYLINDERS).filter(|&k| used[k] && last.used[k]) {
+                let (dq, dt) = (q[k] - last.ratio[k], temperature[k] - last.temperature[k]);
+                self.gamma_numerator += dq * dt;
+                self.gamma_denominator += dq * dq;
+            }
+            let dq = Work::from_fn(|k, _| q[k] - last.ratio[k]);
+            let a = obs.signature * dq;
+            for r in 0..COMPONENTS {
+                let weight = 1.0 / (obs.interval_noise[r] + last.speed_noise[r]);
+                self.eta_numerator += a[r] * weight * (obs.deviation[r] - last.speed[r]);
+                self.eta_denominator += a[r] * weight * a[r];
+            }
+        }
+        self.last = Some(LastStep {
+            temperature: *temperature,
+            used: *used,
+            ratio: *q,
+            speed: std::array::from_fn(|r| obs.deviation[r]),
+            speed_noise: std::array::from_fn(|r| obs.interval_noise[r]),
+        });
+    }
+
     /// Adds one step's measurements: the speed stage's observation over the interval, each
     /// temperature (relative, `used` where valid) and the ratio offsets `q` in force over it;
-    /// returns the means referred to ratios 1.
+    /// returns the means referred to ratios 1, with η (from its prior `eta_prior`) and γ.
     pub fn add(
         &mut self,
         obs: &SpeedObservation,
         temperature: &[f64; CYLINDERS],
         used: &[bool; CYLINDERS],
         q: &[f64; CYLINDERS],
-        eta: f64,
+        eta_prior: f64,
     ) -> OpenLoopMeans {
-        if let Some((t_last, q_last, used_last)) = &self.last {
-            for k in (0..CYLINDERS).filter(|&k| used[k] && used_last[k]) {
-                let (dq, dt) = (q[k] - q_last[k], temperature[k] - t_last[k]);
-                self.gamma_numerator += dq * dt;
-                self.gamma_denominator += dq * dq;
-            }
-        }
-        self.last = Some((*temperature, *q, *used));
-        let moved = obs.signature * Work::from_column_slice(q) * eta;
+        self.learn(obs, temperature, used, q);
+        let moved = obs.signature * Work::from_column_slice(q);
         for r in 0..COMPONENTS {
-            self.speed_sum[r] += obs.deviation[r] - moved[r];
+            self.speed_sum[r] += obs.deviation[r];
+            self.moved_sum[r] += moved[r];
         }
         for k in (0..CYLINDERS).filter(|&k| used[k]) {
             self.temperature_sum[k] += temperature[k];
@@ -98,10 +151,11 @@ impl BalanceObserver {
             self.readings[k] += 1;
         }
         self.steps += 1;
+        let eta = self.eta(eta_prior);
         let gamma = self.gamma(eta);
         let n = self.steps as f64;
         let mut speed = obs.clone();
-        speed.deviation = Components::from_fn(|r, _| self.speed_sum[r] / n);
+        speed.deviation = Components::from_fn(|r, _| (self.speed_sum[r] - eta * self.moved_sum[r]) / n);
         // the engine's own part of the speed noise does not average out: the covariance stays
         // the one of a single interval
         let means = std::array::from_fn(|k| {
@@ -109,7 +163,7 @@ impl BalanceObserver {
             (self.temperature_sum[k] - gamma * self.ratio_sum[k]) / m
         });
         let read: [bool; CYLINDERS] = std::array::from_fn(|k| used[k] && self.readings[k] > 0);
-        OpenLoopMeans { speed, temperature: means, used: read, gamma }
+        OpenLoopMeans { speed, temperature: means, used: read, gamma, eta }
     }
 }
 
@@ -118,50 +172,84 @@ mod tests {
     use super::*;
     use crate::speed_stage::{Covariance, Signature};
 
-    /// Temperatures that move 1.5 times as much as the work per unit ratio: after two steps
-    /// the observer has γ (less its prior's pull: (γ·D + W·η)/(D + W) for moves D = Σ(Δq)²)
-    /// and refers every reading back to the same open-loop pattern.
-    #[test]
-    fn the_loop_s_own_moves_are_taken_out() {
-        let eta = 0.9;
-        let gamma_true = 1.35;
+    struct Steps {
+        means: OpenLoopMeans,
+        /// Σ(Δq)² and Σ (A·Δq)ᵀV⁻¹(A·Δq) over the steps, and Σq per cylinder
+        moves: f64,
+        information: f64,
+        q_sum: [f64; CYLINDERS],
+    }
+
+    /// Three steps of a loop that moves each ratio against an open-loop pattern x0 on an engine
+    /// whose work moves `eta_true` and temperatures `gamma_true` per unit ratio, measured with
+    /// the speed noise `noise` new in each interval; the observer starts from η = `eta_prior`.
+    fn three_steps(eta_true: f64, gamma_true: f64, eta_prior: f64, noise: f64) -> Steps {
         let x0: [f64; CYLINDERS] = std::array::from_fn(|k| 0.03 * ((k as f64) * 0.7).sin());
         let a = Signature::from_fn(|r, k| 1e-3 * ((r + 1) as f64 * k as f64 * 0.3).cos());
         let mut observer = BalanceObserver::default();
         observer.follow(1e-3);
-        let mut last = None;
-        let mut moves = 0.0;
-        let mut q_sum = [0.0; CYLINDERS];
+        let (mut last, mut moves, mut information, mut q_sum) = (None, 0.0, 0.0, [0.0; CYLINDERS]);
         for step in 0..3 {
             let q: [f64; CYLINDERS] = std::array::from_fn(|k| -0.7 * step as f64 * x0[k]);
             if step > 0 {
-                moves += x0.iter().map(|x| (0.7 * x) * (0.7 * x)).sum::<f64>();
+                let dq = Work::from_fn(|k, _| 0.7 * x0[k]);
+                moves += dq.norm_squared();
+                information += (a * dq).norm_squared() / (2.0 * noise);
             }
             for k in 0..CYLINDERS {
                 q_sum[k] += q[k];
             }
-            let x = Work::from_fn(|k, _| x0[k] + eta * q[k]);
+            let x = Work::from_fn(|k, _| x0[k] + eta_true * q[k]);
             let obs = SpeedObservation {
                 signature: a,
                 deviation: a * x,
-                covariance: Covariance::identity() * 1e-12,
+                covariance: Covariance::identity() * noise,
                 signature_noise: Components::zeros(),
+                interval_noise: Components::repeat(noise),
             };
             let t: [f64; CYLINDERS] = std::array::from_fn(|k| x0[k] + gamma_true * q[k] + 0.2);
-            last = Some(observer.add(&obs, &t, &[true; CYLINDERS], &q, eta));
+            last = Some(observer.add(&obs, &t, &[true; CYLINDERS], &q, eta_prior));
         }
-        let means = last.expect("steps");
-        let expected = (gamma_true * moves + GAMMA_PRIOR_WEIGHT * eta) / (moves + GAMMA_PRIOR_WEIGHT);
-        assert!((means.gamma - expected).abs() < 1e-12, "{} vs {expected}", means.gamma);
-        assert!((means.gamma - gamma_true).abs() < 0.15 * (gamma_true - eta), "{}", means.gamma);
-        for k in 0..CYLINDERS {
-            let left = (gamma_true - means.gamma) * q_sum[k] / 3.0;
-            assert!((means.temperature[k] - 0.2 - x0[k] - left).abs() < 1e-12, "{k}: {}", means.temperature[k]);
-        }
-        let seen = a * Work::from_column_slice(&x0);
-        assert!((means.speed.deviation - seen).norm() < 1e-9 * seen.norm().max(1.0));
         // a new operating point starts afresh
         observer.follow(1.2e-3);
         assert_eq!(observer.steps, 0);
+        Steps { means: last.expect("steps"), moves, information, q_sum }
+    }
+
+    /// Temperatures that move 1.5 times as much as the work per unit ratio, a speed read without
+    /// noise: after two steps the observer has η (the speed's information swamps its prior) and
+    /// γ (less its prior's pull: (γ·D + W·η)/(D + W) for moves D = Σ(Δq)²), and refers every
+    /// reading back to the same open-loop pattern.
+    #[test]
+    fn the_loop_s_own_moves_are_taken_out() {
+        let (eta_true, gamma_true) = (0.8, 1.2);
+        let Steps { means, moves, q_sum, .. } = three_steps(eta_true, gamma_true, 0.9, 1e-16);
+        assert!((means.eta - eta_true).abs() < 1e-6, "{}", means.eta);
+        let expected = (gamma_true * moves + GAMMA_PRIOR_WEIGHT * means.eta) / (moves + GAMMA_PRIOR_WEIGHT);
+        assert!((means.gamma - expected).abs() < 1e-12, "{} vs {expected}", means.gamma);
+        assert!((means.gamma - gamma_true).abs() < 0.15 * (gamma_true - eta_true), "{}", means.gamma);
+        for k in 0..CYLINDERS {
+            let left = (gamma_true - means.gamma) * q_sum[k] / 3.0;
+            assert!((means.temperature[k] - 0.2 - means_x0(k) - left).abs() < 1e-12, "{k}: {}", means.temperature[k]);
+        }
+    }
+
+    fn means_x0(k: usize) -> f64 {
+        0.03 * ((k as f64) * 0.7).sin()
+    }
+
+    /// Through a noisy speed η is the information-weighted mean of the speed's slope and the
+    /// prior, and what it leaves of the loop's moves stays in the referred speed.
+    #[test]
+    fn eta_weighs_the_speed_against_its_prior() {
+        let (eta_true, eta_prior, noise) = (0.8, 0.9, 1e-9);
+        let Steps { means, information, q_sum, .. } = three_steps(eta_true, 1.2, eta_prior, noise);
+        let expected = (eta_true * information + ETA_PRIOR_WEIGHT * eta_prior) / (information + ETA_PRIOR_WEIGHT);
+        assert!((means.eta - expected).abs() < 1e-9, "{} vs {expected}", means.eta);
+        assert!(information > 0.3 * ETA_PRIOR_WEIGHT && information < 3.0 * ETA_PRIOR_WEIGHT, "{information}");
+        let a = means.speed.signature;
+        let x0 = Work::from_fn(|k, _| means_x0(k));
+        let left = Work::from_fn(|k, _| (eta_true - means.eta) * q_sum[k] / 3.0);
+        assert!((means.speed.deviation - a * (x0 + left)).norm() < 1e-9 * (a * x0).norm());
     }
 }

@@ -4,13 +4,22 @@
 //! centred so the total fuel stays the governor's. A compensation counter stops adjusting when
 //! steps go on without improving uniformity (Figure 17), and then goes back to the best ratios it
 //! found rather than holding wherever it stopped: a loop whose estimate misleads it can never
-//! leave the engine worse than the best it measured.
+//! leave the engine worse than the best it measured. Steps that make the spread clearly worse
+//! than the best stop it at once, without waiting for the counter.
 
 use serde::{Deserialize, Serialize};
 use signals::cylinders::CYLINDERS;
 
 /// A step counts as an improvement when the spread fell by at least this fraction.
 const IMPROVEMENT: f64 = 0.05;
+/// A spread this many times the best is clearly worse: beyond `speed_cv`'s scatter from one
+/// interval to the next on a steady engine (about 15 %, and the best is the lowest of several).
+const WORSENING: f64 = 1.3;
+/// Steps in a row clearly worse than the best that stop the loop at once. Measured: on a uniform
+/// engine whose thermocouples are biased (σ 8 K) the fusion may read the bias as work; `speed_cv`
+/// then rose from 0.0019 to 0.0025 and 0.0032 in the two intervals after the loop started, while
+/// the counter's ten steps outlast a 90 s run.
+const WORSE_STEPS: i32 = 2;
 
 #[derive(Debug, Clone, Copy)]
 pub struct CompensationSettings {
@@ -93,6 +102,8 @@ pub struct FuelCompensation {
     /// the ratios in force while the best spread was measured
     best_ratio: [f64; CYLINDERS],
     without_improvement: i32,
+    /// steps in a row clearly worse than the best
+    worse_in_a_row: i32,
     /// the compensation counter ran out: ratios are held
     pub frozen: bool,
 }
@@ -105,6 +116,7 @@ impl Default for FuelCompensation {
             best_spread: f64::INFINITY,
             best_ratio: [1.0; CYLINDERS],
             without_improvement: 0,
+            worse_in_a_row: 0,
             frozen: false,
         }
     }
@@ -146,11 +158,12 @@ impl FuelCompensation {
             self.without_improvement = 0;
         } else {
             self.without_improvement += 1;
-            if self.without_improvement > s.limit {
-                self.frozen = true;
-                self.ratio = self.best_ratio;
-                return true;
-            }
+        }
+        self.worse_in_a_row = if spread > self.best_spread * WORSENING { self.worse_in_a_row + 1 } else { 0 };
+        if self.without_improvement > s.limit || self.worse_in_a_row >= WORSE_STEPS {
+            self.frozen = true;
+            self.ratio = self.best_ratio;
+            return true;
         }
         equalize(&mut self.ratio, relative_error, adjustable, active, s);
         false
@@ -247,12 +260,26 @@ mod tests {
         assert!(!c.step(&error, 1.0, &all, &all, &s)); // spread 1.0 measured at ratios 1
         let after_first = c.ratio;
         assert!(!c.step(&error, 0.5, &all, &all, &s)); // better: these ratios are the best
-        let mut stopped = false;
-        for _ in 0..=s.limit {
-            stopped = c.step(&error, 2.0, &all, &all, &s);
-        }
-        assert!(stopped && c.frozen);
+                                                       // no better, but within the scatter: the counter counts
+        assert!(!c.step(&error, 0.6, &all, &all, &s));
+        assert!(!c.frozen);
+        // clearly worse twice in a row: stopped at once
+        assert!(!c.step(&error, 2.0, &all, &all, &s));
+        assert!(c.step(&error, 2.0, &all, &all, &s));
+        assert!(c.frozen);
         assert_eq!(c.ratio, after_first);
+    }
+
+    /// One interval clearly worse between good ones does not stop the loop.
+    #[test]
+    fn one_worse_interval_is_scatter() {
+        let s = settings();
+        let mut c = FuelCompensation::default();
+        let all = [true; CYLINDERS];
+        for spread in [1.0, 0.5, 0.8, 0.45, 0.7, 0.5] {
+            assert!(!c.step(&[0.0; CYLINDERS], spread, &all, &all, &s), "{spread}");
+        }
+        assert!(!c.frozen);
     }
 
     #[test]

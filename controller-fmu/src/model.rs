@@ -30,7 +30,7 @@ use crate::speed_stage::{observe, speed_cv, work_from_speed, SpeedObservation};
 use crate::synchronous_speed::{Learning, SynchronousSpeed};
 use crate::table::{interpolate, interpolate_column};
 use crate::tooth_spacing::ToothSpacing;
-use crate::work_estimate::{fuse, outlier, TemperatureReading};
+use crate::work_estimate::{fuse, outlier, TemperatureReading, WORK_EVIDENCE};
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ControllerModel {
@@ -468,14 +468,14 @@ impl ControllerModel {
     ) -> ([f64; CYLINDERS], f64) {
         let q = &ports().parameters;
         let rise = temperature_rise(stats, v);
-        let eta = v.real(q.work_per_fuel_ratio);
         let ratio = &self.exhaust_loop.ratio;
         let n = stats.used.iter().filter(|&&u| u).count().max(1) as f64;
         let mean_ratio = (0..CYLINDERS).filter(|&k| stats.used[k]).map(|k| ratio[k]).sum::<f64>() / n;
         let offsets: [f64; CYLINDERS] = std::array::from_fn(|k| ratio[k] - mean_ratio);
         let relative: [f64; CYLINDERS] = std::array::from_fn(|k| stats.deviation[k] / rise);
         self.balance.follow(fuel);
-        let means = self.balance.add(obs, &relative, &stats.used, &offsets, eta);
+        let means = self.balance.add(obs, &relative, &stats.used, &offsets, v.real(q.work_per_fuel_ratio));
+        let eta = means.eta;
         let limit = v.real(q.thermocouple_plausibility_limit) / rise;
         let implausible_variance = IMPLAUSIBLE_VARIANCE * limit * limit;
         let mut reading = TemperatureReading {
@@ -506,6 +506,8 @@ impl ControllerModel {
         let work: [f64; CYLINDERS] = std::array::from_fn(|k| fused.work[k] + eta * offsets[k]);
         v.reals_mut(ports().work_estimate).copy_from_slice(&work);
         let dead_band = v.real(q.temperature_dead_band) / rise;
+        // where the measurements do not tell a work pattern from none, no ratio moves
+        let dead_band = if fused.evidence < WORK_EVIDENCE { f64::INFINITY } else { dead_band };
         let error = std::array::from_fn(|k| {
             // in fuel: the ratio that undoes it
             let e = if stats.used[k] { work[k] / eta } else { 0.0 };

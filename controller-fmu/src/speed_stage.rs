@@ -56,6 +56,10 @@ pub struct SpeedObservation {
     /// variance of each component of A·x per unit |x|²: the signature's own calibration error
     /// (the runs' spread over how strongly they moved each cylinder)
     pub signature_noise: Components,
+    /// the part of the noise that is new in each interval (its own blocks' scatter and the
+    /// engine's wander), without the fixed TDC and valve-flow tolerances: what a change from
+    /// one interval to the next carries
+    pub interval_noise: Components,
 }
 
 impl SpeedObservation {
@@ -109,7 +113,7 @@ pub fn observe(orders: &OrderMeans, fuel: f64, speed: f64) -> Option<SpeedObserv
     if !(deviation.iter().chain(covariance.iter()).all(|v| v.is_finite()) && measurement.iter().all(|&v| v > 0.0)) {
         return None;
     }
-    Some(SpeedObservation { signature, deviation, covariance, signature_noise })
+    Some(SpeedObservation { signature, deviation, covariance, signature_noise, interval_noise: measurement })
 }
 
 /// The work pattern the speed alone implies (prior N(0, WORK_PRIOR²) per cylinder, zero mean):

@@ -17,7 +17,9 @@
 //! Bayes: the speed gives the work's scale where it sees it), c by generalized least squares at
 //! each grid point; x is then the posterior mean. A
 //! bias kind makes σt large against what the speed sees, and the temperatures lose weight in the
-//! patterns the speed cannot check; a flow kind makes σt small, and they keep it.
+//! patterns the speed cannot check; a flow kind makes σt small, and they keep it. The estimate
+//! carries its evidence: how much likelier the measurements are with a work pattern than with
+//! none (`WORK_EVIDENCE` gates the loop's steps).
 
 use std::ops::AddAssign;
 
@@ -72,6 +74,9 @@ pub struct Fused {
     /// the marginal log-likelihood of the measurements at the chosen grid point (comparable
     /// between weightings of the same readings)
     pub log_likelihood: f64,
+    /// its gain over the likeliest fit without a work pattern: how much likelier the
+    /// measurements are with the cylinders' work unequal
+    pub evidence: f64,
 }
 
 struct Fit {
@@ -80,13 +85,9 @@ struct Fit {
     x: Work,
 }
 
-fn fit(
-    obs: &SpeedObservation,
-    t: &TemperatureReading,
-    pattern_sd: f64,
-    temperature_sd: f64,
-    scale: f64,
-) -> Option<Fit> {
+fn fit(obs: &SpeedObservation, t: &TemperatureReading, sd: Spreads, signature_size: Option<f64>) -> Option<Fit> {
+    let Spreads { pattern_sd, temperature_sd, scale } = sd;
+    let signature_size = signature_size.unwrap_or(pattern_sd);
     let covariance_x =
         centring() * (pattern_sd * pattern_sd) + Square::from_element(MEAN_SD * MEAN_SD / CYLINDERS as f64);
     // H = [A; I]: the joint covariance H Σx Hᵀ + noise
@@ -108,7 +109,7 @@ fn fit(
         }
     });
     let mut s: JointMatrix = h * covariance_x * h.transpose() + JointMatrix::from_diagonal(&temperature_noise);
-    s.fixed_view_mut::<COMPONENTS, COMPONENTS>(0, 0).add_assign(&obs.covariance_at(pattern_sd));
+    s.fixed_view_mut::<COMPONENTS, COMPONENTS>(0, 0).add_assign(&obs.covariance_at(signature_size));
     let chol = s.cholesky()?;
     let z = Joint::from_fn(|r, _| {
         if r < COMPONENTS {
@@ -136,26 +137,81 @@ fn grid(i: usize) -> f64 {
     SD_LOW * (SD_HIGH / SD_LOW).powf(i as f64 / (GRID - 1) as f64)
 }
 
-/// The fused estimate (None when no grid point could be solved).
-pub fn fuse(obs: &SpeedObservation, t: &TemperatureReading) -> Option<Fused> {
-    let mut best: Option<(Fit, f64, f64, f64)> = None;
+/// One point of the grid searched.
+#[derive(Debug, Clone, Copy)]
+struct Spreads {
+    pattern_sd: f64,
+    temperature_sd: f64,
+    scale: f64,
+}
+
+/// The best log-likelihood with no work pattern (σp at the grid's lowest).
+fn without_pattern(obs: &SpeedObservation, t: &TemperatureReading, signature_size: Option<f64>) -> f64 {
+    let mut best = f64::NEG_INFINITY;
+    for j in 0..GRID {
+        for &scale in &SCALES {
+            let sd = Spreads { pattern_sd: SD_LOW, temperature_sd: grid(j), scale };
+            if let Some(f) = fit(obs, t, sd, signature_size) {
+                best = best.max(f.log_likelihood);
+            }
+        }
+    }
+    best
+}
+
+/// The grid point of the largest marginal likelihood, with its fit.
+fn likeliest(obs: &SpeedObservation, t: &TemperatureReading, signature_size: Option<f64>) -> Option<(Fit, Spreads)> {
+    let mut best: Option<(Fit, Spreads)> = None;
     for i in 0..GRID {
         for j in 0..GRID {
             for &scale in &SCALES {
-                let (sp, st) = (grid(i), grid(j));
-                if let Some(f) = fit(obs, t, sp, st, scale) {
-                    if best.as_ref().is_none_or(|(b, ..)| f.log_likelihood > b.log_likelihood) {
-                        best = Some((f, sp, st, scale));
+                let sd = Spreads { pattern_sd: grid(i), temperature_sd: grid(j), scale };
+                if let Some(f) = fit(obs, t, sd, signature_size) {
+                    if best.as_ref().is_none_or(|(b, _)| f.log_likelihood > b.log_likelihood) {
+                        best = Some((f, sd));
                     }
                 }
             }
         }
     }
-    let (f, pattern_sd, temperature_sd, scale) = best?;
-    let residual = std::array::from_fn(|k| if t.used[k] { t.relative[k] - scale * f.x[k] - f.level } else { 0.0 });
-    let log_likelihood = f.log_likelihood;
-    Some(Fused { work: std::array::from_fn(|k| f.x[k]), pattern_sd, temperature_sd, scale, residual, log_likelihood })
+    best
 }
+
+/// The fused estimate (None when no grid point could be solved).
+///
+/// The signature's calibration error enters the speed as δA·x, of variance |x|² per unit of the
+/// signature noise. The first fit sizes it by the grid's σp (the prior's |x|²), the second by
+/// the pattern the first estimated, the same at every grid point. Sized by σp alone, it made a
+/// small pattern seen through a large α likelier for the noise it implied: flow engine 8 of the
+/// benchmark at 75 % load fitted α at the grid's edge, 1.3, where its temperatures rise 1.09
+/// per unit of work, and the loop removed 68 % of the spread. Sized by the temperatures'
+/// pattern from the start, it made the speed too noisy to contradict biased thermocouples on a
+/// uniform engine.
+pub fn fuse(obs: &SpeedObservation, t: &TemperatureReading) -> Option<Fused> {
+    let (first, _) = likeliest(obs, t, None)?;
+    let size = (first.x.norm_squared() / CYLINDERS as f64).sqrt().max(SD_LOW);
+    let (f, sd) = likeliest(obs, t, Some(size))?;
+    let residual = std::array::from_fn(|k| if t.used[k] { t.relative[k] - sd.scale * f.x[k] - f.level } else { 0.0 });
+    Some(Fused {
+        work: std::array::from_fn(|k| f.x[k]),
+        pattern_sd: sd.pattern_sd,
+        temperature_sd: sd.temperature_sd,
+        scale: sd.scale,
+        residual,
+        log_likelihood: f.log_likelihood,
+        evidence: f.log_likelihood - without_pattern(obs, t, Some(size)),
+    })
+}
+
+/// Evidence (log-likelihood gain over no work pattern) below which the estimate moves no ratio:
+/// the measurements 12 times likelier with a work pattern. With none, fitting σp and α as well
+/// gains about half a χ² of two degrees of freedom, beyond 2.5 with probability e^-2.5 = 8 %;
+/// the compensation counter stops what passes by chance (fuel_compensation.rs). Measured at the
+/// benchmark's first interval: engines of uniform work 0–3.3 (thermocouple bias, TDC, valve
+/// flow; every one the loop had unbalanced 1.4–2.1), flow errors 4.4 and more, coking 5.0,
+/// injector delays 3.6, the flow-spread-only engine (1.7 %) with one thermocouple weighted down
+/// 2.9–3.1 (5.2–5.4 with all 20).
+pub const WORK_EVIDENCE: f64 = 2.5;
 
 /// Log-likelihood gain that makes a reading an outlier: the measurements 100 times likelier with
 /// it weighted down than with it as one of the others. Measured: the reading furthest off gains
@@ -229,6 +285,7 @@ mod tests {
             deviation,
             covariance: SMatrix::identity() * 1e-12,
             signature_noise: SVector::zeros(),
+            interval_noise: SVector::repeat(1e-12),
         }
     }
 
@@ -244,6 +301,26 @@ mod tests {
         let fused = fuse(&observation(&x), &reading(x)).expect("fit");
         let error: Vec<f64> = (0..CYLINDERS).map(|k| fused.work[k] - x[k]).collect();
         assert!(rms(&error) < 0.1 * rms(&x), "{} of {}", rms(&error), rms(&x));
+        assert!(fused.evidence > WORK_EVIDENCE, "{}", fused.evidence);
+    }
+
+    /// A flow-like engine whose temperatures rise 1.1 per unit of work, seen by a speed whose
+    /// signature carries a calibration error of the size the type's tables have (its noise as
+    /// large as the interval's at a 3 % pattern): α is found, not pushed to the grid's edge, and
+    /// the estimate keeps the pattern's scale (slope of estimate on truth within 10 % of 1).
+    #[test]
+    fn the_signature_error_does_not_shrink_a_large_pattern() {
+        let x = pattern(5, 0.03);
+        let t = x.map(|v| 1.1 * v);
+        let mut obs = observation(&x);
+        obs.covariance = SMatrix::identity() * 1e-10;
+        let size = (CYLINDERS - 1) as f64 * 0.03 * 0.03;
+        obs.signature_noise = SVector::repeat(2.5e-9 / size);
+        let fused = fuse(&obs, &reading(t)).expect("fit");
+        let slope = (0..CYLINDERS).map(|k| fused.work[k] * x[k]).sum::<f64>()
+            / (0..CYLINDERS).map(|k| x[k] * x[k]).sum::<f64>();
+        assert!((fused.scale - 1.1).abs() <= 0.15, "α {}", fused.scale);
+        assert!((slope - 1.0).abs() < 0.1, "slope {slope}");
     }
 
     /// A bias-like engine: uniform work, temperatures biased by 2 %: the speed sees nothing, so
@@ -254,6 +331,7 @@ mod tests {
         let fused = fuse(&observation(&[0.0; CYLINDERS]), &reading(bias)).expect("fit");
         assert!(rms(&fused.work) < 0.3 * rms(&bias), "{} of {}", rms(&fused.work), rms(&bias));
         assert!(fused.temperature_sd > 0.01, "{}", fused.temperature_sd);
+        assert!(fused.evidence < WORK_EVIDENCE, "{}", fused.evidence);
     }
 
     /// A reading whose cylinder's work the speed contradicts leaves a residual of its size.

@@ -142,7 +142,7 @@ pub const WORK_PER_FUEL_RATIO: Signal = Signal::real(
     "work_per_fuel_ratio",
     ONE,
     0.9,
-    "Relative work a cylinder gains per unit of fuel ratio: the marginal efficiency of a longer injection against the mean's (the added fuel burns last, at a lower expansion ratio)",
+    "Relative work a cylinder gains per unit of fuel ratio, as strategy 1 takes it until its own steps have identified it from the crank speed: the marginal efficiency of a longer injection against the mean's (the added fuel burns last, at a lower expansion ratio)",
 )
 .range(0.3, 1.5);
 pub const THERMOCOUPLE_PLAUSIBILITY_LIMIT: Signal = Signal::real(
