@@ -228,9 +228,9 @@ mod tests {
         let expected = (gamma_true * moves + GAMMA_PRIOR_WEIGHT * means.eta) / (moves + GAMMA_PRIOR_WEIGHT);
         assert!((means.gamma - expected).abs() < 1e-12, "{} vs {expected}", means.gamma);
         assert!((means.gamma - gamma_true).abs() < 0.15 * (gamma_true - eta_true), "{}", means.gamma);
-        for k in 0..CYLINDERS {
-            let left = (gamma_true - means.gamma) * q_sum[k] / 3.0;
-            assert!((means.temperature[k] - 0.2 - means_x0(k) - left).abs() < 1e-12, "{k}: {}", means.temperature[k]);
+        for (k, (temperature, moved)) in means.temperature.iter().zip(q_sum).enumerate() {
+            let left = (gamma_true - means.gamma) * moved / 3.0;
+            assert!((temperature - 0.2 - means_x0(k) - left).abs() < 1e-12, "{k}: {temperature}");
         }
     }
 

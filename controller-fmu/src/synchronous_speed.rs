@@ -62,6 +62,18 @@ const STEADY_BAND: f64 = 0.0015;
 /// 66.6 s: fuel from 0.6 to 1.3 times its mean within a cycle for half a second).
 const HELD_MARGIN: f64 = 1e-9;
 
+/// A cycle whose passed excursions (relative to the cycle mean) have an RMS beyond this and a
+/// mean below `OSCILLATING_MEAN` of it is a cycle of the limit cycle: the governor's own fuel,
+/// modulated in step with the cycle, makes the pattern it then reacts to. A transient's
+/// excursion keeps one sign for the cycle (a load step: the speed below its mean throughout).
+const OSCILLATING_RMS: f64 = 2.0 * STEADY_BAND;
+const OSCILLATING_MEAN: f64 = 0.5;
+/// Cycles after such a cycle for which the governor gets the cycle mean alone while the bins
+/// relearn (2 s at rated). Measured: TDC engine 4 of seed 7777 at 25 % load, open loop, burst
+/// from 14 to 42 s with fuel's standard deviation within the cycle 60–80 % of its mean and the
+/// cylinders' IMEP spread 5–23 %.
+const QUIET_CYCLES: u32 = 25;
+
 /// The bin of the tooth whose speed a sample at ECU angle `crank_angle` reads.
 fn bin_of(crank_angle: f64) -> usize {
     let angle = (crank_angle - HELD_MARGIN).rem_euclid(CYCLE);
@@ -74,11 +86,50 @@ pub struct SynchronousSpeed {
     /// each bin's learned tooth speed over cycle-mean speed, less 1 (a Vec: serde stops at 32)
     ratio: Vec<f64>,
     visits: Vec<u32>,
+    /// the passed excursions of the cycle under way
+    excursions: Excursions,
+    /// cycles left for which only the cycle mean is passed on
+    quiet_cycles: u32,
+}
+
+/// Sums over one cycle of the relative excursions passed on to the governor.
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
+struct Excursions {
+    last_angle: f64,
+    count: u32,
+    sum: f64,
+    sum_of_squares: f64,
+}
+
+impl Excursions {
+    /// Adds one sample's passed excursion; at the cycle's wrap returns whether the cycle that
+    /// ended oscillated (and starts the next).
+    fn add(&mut self, crank_angle: f64, passed: f64) -> bool {
+        let wrapped = crank_angle + std::f64::consts::PI < self.last_angle;
+        self.last_angle = crank_angle;
+        let mut oscillated = false;
+        if wrapped && self.count > 0 {
+            let n = self.count as f64;
+            let (mean, rms) = (self.sum / n, (self.sum_of_squares / n).sqrt());
+            oscillated = rms > OSCILLATING_RMS && mean.abs() < OSCILLATING_MEAN * rms;
+            *self = Excursions { last_angle: crank_angle, ..Excursions::default() };
+        }
+        self.count += 1;
+        self.sum += passed;
+        self.sum_of_squares += passed * passed;
+        oscillated
+    }
 }
 
 impl Default for SynchronousSpeed {
     fn default() -> Self {
-        SynchronousSpeed { cycle: CycleSpeed::default(), ratio: vec![0.0; BINS], visits: vec![0; BINS] }
+        SynchronousSpeed {
+            cycle: CycleSpeed::default(),
+            ratio: vec![0.0; BINS],
+            visits: vec![0; BINS],
+            excursions: Excursions::default(),
+            quiet_cycles: 0,
+        }
     }
 }
 
@@ -107,7 +158,17 @@ impl SynchronousSpeed {
         // the cleaned speed's excursion beyond the band, added to the cycle mean
         let band = STEADY_BAND * mean;
         let excursion = cleaned - mean;
-        mean + excursion.signum() * (excursion.abs() - band).max(0.0)
+        let passed = excursion.signum() * (excursion.abs() - band).max(0.0);
+        let wrapped = crank_angle + std::f64::consts::PI < self.excursions.last_angle;
+        if self.excursions.add(crank_angle, passed / mean) {
+            self.quiet_cycles = QUIET_CYCLES;
+        } else if wrapped {
+            self.quiet_cycles = self.quiet_cycles.saturating_sub(1);
+        }
+        if self.quiet_cycles > 0 {
+            return mean;
+        }
+        mean + passed
     }
 
     /// Bin `bin`'s learned tooth speed over the cycle-mean speed, less 1 (None until learned).
@@ -137,6 +198,34 @@ mod tests {
             assert_eq!(bin_of(last as f64 * pitch + 0.5 * pitch), last);
             assert_eq!(bin_of(last as f64 * pitch + 1e-6), last);
         }
+    }
+
+    /// A learned engine whose tooth speed takes on a pattern within the cycle that the bins have
+    /// not learned (1 %, ten periods per cycle: the governor's own fuel modulation): after the
+    /// cycle it first shows in, the governor gets the cycle mean (within 0.1 % of the true speed),
+    /// not the pattern's excursions beyond the band (up to 0.85 %).
+    #[test]
+    fn an_oscillation_within_the_cycle_is_not_passed_on() {
+        let omega = 157.0;
+        let step = 1e-3;
+        let mut s = SynchronousSpeed::default();
+        let mut angle: f64 = 0.0;
+        let cycle_time = CYCLE / omega;
+        let (mut passed_before, mut worst_after): (f64, f64) = (0.0, 0.0);
+        for n in 0..20_000 {
+            let t = n as f64 * step;
+            angle += omega * step;
+            let wave = if t >= 15.0 { 0.01 * (10.0 * angle).sin() } else { 0.0 };
+            let cleaned = s.sample(t, angle % CYCLE, omega * (1.0 + wave), Learning::Follow);
+            let deviation = (cleaned / omega - 1.0).abs();
+            if (15.0..15.0 + cycle_time).contains(&t) {
+                passed_before = passed_before.max(deviation);
+            } else if (15.0 + 2.5 * cycle_time..15.0 + 20.0 * cycle_time).contains(&t) {
+                worst_after = worst_after.max(deviation);
+            }
+        }
+        assert!(passed_before > 0.005, "{passed_before}");
+        assert!(worst_after < 1e-3, "{worst_after}");
     }
 
     /// A shaft at constant speed whose tooth speed reads a fixed pattern per bin (ring errors,
