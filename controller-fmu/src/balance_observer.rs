@@ -184,7 +184,7 @@ mod tests {
     /// whose work moves `eta_true` and temperatures `gamma_true` per unit ratio, measured with
     /// the speed noise `noise` new in each interval; the observer starts from η = `eta_prior`.
     fn three_steps(eta_true: f64, gamma_true: f64, eta_prior: f64, noise: f64) -> Steps {
-        let x0: [f64; CYLINDERS] = std::array::from_fn(|k| 0.03 * ((k as f64) * 0.7).sin());
+        let x0: [f64; CYLINDERS] = std::array::from_fn(open_loop_pattern);
         let a = Signature::from_fn(|r, k| 1e-3 * ((r + 1) as f64 * k as f64 * 0.3).cos());
         let mut observer = BalanceObserver::default();
         observer.follow(1e-3);
@@ -230,11 +230,12 @@ mod tests {
         assert!((means.gamma - gamma_true).abs() < 0.15 * (gamma_true - eta_true), "{}", means.gamma);
         for (k, (temperature, moved)) in means.temperature.iter().zip(q_sum).enumerate() {
             let left = (gamma_true - means.gamma) * moved / 3.0;
-            assert!((temperature - 0.2 - means_x0(k) - left).abs() < 1e-12, "{k}: {temperature}");
+            assert!((temperature - 0.2 - open_loop_pattern(k) - left).abs() < 1e-12, "{k}: {temperature}");
         }
     }
 
-    fn means_x0(k: usize) -> f64 {
+    /// The open-loop pattern x0 the test loop moves against.
+    fn open_loop_pattern(k: usize) -> f64 {
         0.03 * ((k as f64) * 0.7).sin()
     }
 
@@ -248,7 +249,7 @@ mod tests {
         assert!((means.eta - expected).abs() < 1e-9, "{} vs {expected}", means.eta);
         assert!(information > 0.3 * ETA_PRIOR_WEIGHT && information < 3.0 * ETA_PRIOR_WEIGHT, "{information}");
         let a = means.speed.signature;
-        let x0 = Work::from_fn(|k, _| means_x0(k));
+        let x0 = Work::from_fn(|k, _| open_loop_pattern(k));
         let left = Work::from_fn(|k, _| (eta_true - means.eta) * q_sum[k] / 3.0);
         assert!((means.speed.deviation - a * (x0 + left)).norm() < 1e-9 * (a * x0).norm());
     }

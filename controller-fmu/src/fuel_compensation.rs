@@ -259,8 +259,9 @@ mod tests {
         let all = [true; CYLINDERS];
         assert!(!c.step(&error, 1.0, &all, &all, &s)); // spread 1.0 measured at ratios 1
         let after_first = c.ratio;
-        assert!(!c.step(&error, 0.5, &all, &all, &s)); // better: these ratios are the best
-                                                       // no better, but within the scatter: the counter counts
+        // better: these ratios are the best
+        assert!(!c.step(&error, 0.5, &all, &all, &s));
+        // no better, but within the scatter: the counter counts
         assert!(!c.step(&error, 0.6, &all, &all, &s));
         assert!(!c.frozen);
         // clearly worse twice in a row: stopped at once

@@ -507,11 +507,11 @@ impl ControllerModel {
         v.reals_mut(ports().work_estimate).copy_from_slice(&work);
         let dead_band = v.real(q.temperature_dead_band) / rise;
         // where the measurements do not tell a work pattern from none, no ratio moves
-        let dead_band = if fused.evidence < WORK_EVIDENCE { f64::INFINITY } else { dead_band };
+        let shown = fused.evidence >= WORK_EVIDENCE;
         let error = std::array::from_fn(|k| {
             // in fuel: the ratio that undoes it
             let e = if stats.used[k] { work[k] / eta } else { 0.0 };
-            if e.abs() > dead_band {
+            if shown && e.abs() > dead_band {
                 e
             } else {
                 0.0

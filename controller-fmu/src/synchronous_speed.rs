@@ -103,21 +103,21 @@ struct Excursions {
 
 impl Excursions {
     /// Adds one sample's passed excursion; at the cycle's wrap returns whether the cycle that
-    /// ended oscillated (and starts the next).
-    fn add(&mut self, crank_angle: f64, passed: f64) -> bool {
+    /// ended oscillated (and starts the next), None within a cycle.
+    fn add(&mut self, crank_angle: f64, passed: f64) -> Option<bool> {
         let wrapped = crank_angle + std::f64::consts::PI < self.last_angle;
         self.last_angle = crank_angle;
-        let mut oscillated = false;
+        let mut ended = None;
         if wrapped && self.count > 0 {
             let n = self.count as f64;
             let (mean, rms) = (self.sum / n, (self.sum_of_squares / n).sqrt());
-            oscillated = rms > OSCILLATING_RMS && mean.abs() < OSCILLATING_MEAN * rms;
+            ended = Some(rms > OSCILLATING_RMS && mean.abs() < OSCILLATING_MEAN * rms);
             *self = Excursions { last_angle: crank_angle, ..Excursions::default() };
         }
         self.count += 1;
         self.sum += passed;
         self.sum_of_squares += passed * passed;
-        oscillated
+        ended
     }
 }
 
@@ -159,11 +159,10 @@ impl SynchronousSpeed {
         let band = STEADY_BAND * mean;
         let excursion = cleaned - mean;
         let passed = excursion.signum() * (excursion.abs() - band).max(0.0);
-        let wrapped = crank_angle + std::f64::consts::PI < self.excursions.last_angle;
-        if self.excursions.add(crank_angle, passed / mean) {
-            self.quiet_cycles = QUIET_CYCLES;
-        } else if wrapped {
-            self.quiet_cycles = self.quiet_cycles.saturating_sub(1);
+        match self.excursions.add(crank_angle, passed / mean) {
+            Some(true) => self.quiet_cycles = QUIET_CYCLES,
+            Some(false) => self.quiet_cycles = self.quiet_cycles.saturating_sub(1),
+            None => {}
         }
         if self.quiet_cycles > 0 {
             return mean;

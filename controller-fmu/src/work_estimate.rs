@@ -145,24 +145,16 @@ struct Spreads {
     scale: f64,
 }
 
-/// The best log-likelihood with no work pattern (σp at the grid's lowest).
-fn without_pattern(obs: &SpeedObservation, t: &TemperatureReading, signature_size: Option<f64>) -> f64 {
-    let mut best = f64::NEG_INFINITY;
-    for j in 0..GRID {
-        for &scale in &SCALES {
-            let sd = Spreads { pattern_sd: SD_LOW, temperature_sd: grid(j), scale };
-            if let Some(f) = fit(obs, t, sd, signature_size) {
-                best = best.max(f.log_likelihood);
-            }
-        }
-    }
-    best
-}
-
-/// The grid point of the largest marginal likelihood, with its fit.
-fn likeliest(obs: &SpeedObservation, t: &TemperatureReading, signature_size: Option<f64>) -> Option<(Fit, Spreads)> {
+/// The grid point of the largest marginal likelihood, with its fit, over the pattern spreads
+/// `patterns` (indices into the grid; 0..1 alone: no work pattern) and every other spread.
+fn likeliest(
+    obs: &SpeedObservation,
+    t: &TemperatureReading,
+    signature_size: Option<f64>,
+    patterns: std::ops::Range<usize>,
+) -> Option<(Fit, Spreads)> {
     let mut best: Option<(Fit, Spreads)> = None;
-    for i in 0..GRID {
+    for i in patterns {
         for j in 0..GRID {
             for &scale in &SCALES {
                 let sd = Spreads { pattern_sd: grid(i), temperature_sd: grid(j), scale };
@@ -188,9 +180,10 @@ fn likeliest(obs: &SpeedObservation, t: &TemperatureReading, signature_size: Opt
 /// pattern from the start, it made the speed too noisy to contradict biased thermocouples on a
 /// uniform engine.
 pub fn fuse(obs: &SpeedObservation, t: &TemperatureReading) -> Option<Fused> {
-    let (first, _) = likeliest(obs, t, None)?;
+    let (first, _) = likeliest(obs, t, None, 0..GRID)?;
     let size = (first.x.norm_squared() / CYLINDERS as f64).sqrt().max(SD_LOW);
-    let (f, sd) = likeliest(obs, t, Some(size))?;
+    let (f, sd) = likeliest(obs, t, Some(size), 0..GRID)?;
+    let without_pattern = likeliest(obs, t, Some(size), 0..1).map_or(f64::NEG_INFINITY, |(w, _)| w.log_likelihood);
     let residual = std::array::from_fn(|k| if t.used[k] { t.relative[k] - sd.scale * f.x[k] - f.level } else { 0.0 });
     Some(Fused {
         work: std::array::from_fn(|k| f.x[k]),
@@ -199,7 +192,7 @@ pub fn fuse(obs: &SpeedObservation, t: &TemperatureReading) -> Option<Fused> {
         scale: sd.scale,
         residual,
         log_likelihood: f.log_likelihood,
-        evidence: f.log_likelihood - without_pattern(obs, t, Some(size)),
+        evidence: f.log_likelihood - without_pattern,
     })
 }
 
