@@ -13,11 +13,19 @@
 //!   differ from its cylinder's work (thermocouple bias, the exhaust heat of late combustion),
 //!   v_k the extra variance of a reading found implausible (0 for the others).
 //!
-//! σp, σt and α are found by maximizing the marginal likelihood of (d, t) on a grid (empirical
-//! Bayes: the speed gives the work's scale where it sees it), c by generalized least squares at
-//! each grid point; x is then the posterior mean. A
-//! bias kind makes σt large against what the speed sees, and the temperatures lose weight in the
-//! patterns the speed cannot check; a flow kind makes σt small, and they keep it. The estimate
+//! σp, σt and α range over a grid, c is found by generalized least squares at each grid point,
+//! and x is the posterior mean over the whole grid, each point weighted by the marginal
+//! likelihood of (d, t) there (a flat prior over the grid: the speed gives the work's scale where
+//! it sees it). A bias kind makes σt large against what the speed sees, and the temperatures lose
+//! weight in the patterns the speed cannot check; a flow kind makes σt small, and they keep it.
+//!
+//! Averaged, not taken at the likeliest point: where the speed sees the pattern's scale only
+//! weakly, the likelihood is nearly flat in α and its maximum lands anywhere on the grid. Measured
+//! at the benchmark's first interval (flow, delay, coking kinds, engines 0–5, loads 25/50/100 %):
+//! the estimate's slope on the true pattern had an RMS error from 1 of 0.19, 0.20 and 0.16 at the
+//! likeliest point (0.70 to 1.47; flow engine 4 at 50 % load: α 0.70 where its temperatures
+//! rise 0.97 per unit of work, and the loop overshot to 0.7 % reversed), 0.08, 0.09 and 0.10
+//! averaged. The estimate
 //! carries its evidence: how much likelier the measurements are with a work pattern than with
 //! none (`WORK_EVIDENCE` gates the loop's steps).
 
@@ -64,8 +72,9 @@ pub struct TemperatureReading {
 
 #[derive(Debug, Clone, Copy)]
 pub struct Fused {
-    /// each cylinder's relative work deviation, estimated
+    /// each cylinder's relative work deviation, estimated (the posterior mean over the grid)
     pub work: [f64; CYLINDERS],
+    /// σp, σt and α at the likeliest grid point
     pub pattern_sd: f64,
     pub temperature_sd: f64,
     pub scale: f64,
@@ -145,34 +154,59 @@ struct Spreads {
     scale: f64,
 }
 
-/// The grid point of the largest marginal likelihood, with its fit, over the pattern spreads
-/// `patterns` (indices into the grid; 0..1 alone: no work pattern) and every other spread.
-fn likeliest(
+/// What the grid search finds over the pattern spreads `patterns` (indices into the grid; 0..1
+/// alone: no work pattern) and every other spread: the likeliest grid point with its fit, and
+/// the posterior means over the whole grid (each point weighted by its marginal likelihood, a
+/// flat prior over the grid) of the pattern and of the temperatures it implies (α·x + c).
+struct Search {
+    best: Fit,
+    spreads: Spreads,
+    work: Work,
+    fitted: Work,
+}
+
+fn search(
     obs: &SpeedObservation,
     t: &TemperatureReading,
     signature_size: Option<f64>,
     patterns: std::ops::Range<usize>,
-) -> Option<(Fit, Spreads)> {
-    let mut best: Option<(Fit, Spreads)> = None;
+) -> Option<Search> {
+    let mut found: Option<Search> = None;
+    // weights relative to the largest log-likelihood so far, rescaled when it grows
+    let mut weight_sum = 0.0;
     for i in patterns {
         for j in 0..GRID {
             for &scale in &SCALES {
-                let sd = Spreads { pattern_sd: grid(i), temperature_sd: grid(j), scale };
-                if let Some(f) = fit(obs, t, sd, signature_size) {
-                    if best.as_ref().is_none_or(|(b, _)| f.log_likelihood > b.log_likelihood) {
-                        best = Some((f, sd));
+                let spreads = Spreads { pattern_sd: grid(i), temperature_sd: grid(j), scale };
+                let Some(f) = fit(obs, t, spreads, signature_size) else { continue };
+                let fitted = (f.x * scale).add_scalar(f.level);
+                let s = match found.as_mut() {
+                    None => {
+                        weight_sum = 1.0;
+                        found = Some(Search { work: f.x, fitted, best: f, spreads });
+                        continue;
                     }
+                    Some(s) => s,
+                };
+                let gain = f.log_likelihood - s.best.log_likelihood;
+                let (old, new) = if gain > 0.0 { ((-gain).exp(), 1.0) } else { (1.0, gain.exp()) };
+                s.work = (s.work * (old * weight_sum) + f.x * new) / (old * weight_sum + new);
+                s.fitted = (s.fitted * (old * weight_sum) + fitted * new) / (old * weight_sum + new);
+                weight_sum = old * weight_sum + new;
+                if gain > 0.0 {
+                    s.best = f;
+                    s.spreads = spreads;
                 }
             }
         }
     }
-    best
+    found
 }
 
 /// The fused estimate (None when no grid point could be solved).
 ///
 /// The signature's calibration error enters the speed as δA·x, of variance |x|² per unit of the
-/// signature noise. The first fit sizes it by the grid's σp (the prior's |x|²), the second by
+/// signature noise. The first search sizes it by the grid's σp (the prior's |x|²), the second by
 /// the pattern the first estimated, the same at every grid point. Sized by σp alone, it made a
 /// small pattern seen through a large α likelier for the noise it implied: flow engine 8 of the
 /// benchmark at 75 % load fitted α at the grid's edge, 1.3, where its temperatures rise 1.09
@@ -180,19 +214,20 @@ fn likeliest(
 /// pattern from the start, it made the speed too noisy to contradict biased thermocouples on a
 /// uniform engine.
 pub fn fuse(obs: &SpeedObservation, t: &TemperatureReading) -> Option<Fused> {
-    let (first, _) = likeliest(obs, t, None, 0..GRID)?;
-    let size = (first.x.norm_squared() / CYLINDERS as f64).sqrt().max(SD_LOW);
-    let (f, sd) = likeliest(obs, t, Some(size), 0..GRID)?;
-    let without_pattern = likeliest(obs, t, Some(size), 0..1).map_or(f64::NEG_INFINITY, |(w, _)| w.log_likelihood);
-    let residual = std::array::from_fn(|k| if t.used[k] { t.relative[k] - sd.scale * f.x[k] - f.level } else { 0.0 });
+    let first = search(obs, t, None, 0..GRID)?;
+    let size = (first.work.norm_squared() / CYLINDERS as f64).sqrt().max(SD_LOW);
+    let found = search(obs, t, Some(size), 0..GRID)?;
+    let without_pattern = search(obs, t, Some(size), 0..1).map_or(f64::NEG_INFINITY, |w| w.best.log_likelihood);
+    let Search { best, spreads, work, fitted } = found;
+    let residual = std::array::from_fn(|k| if t.used[k] { t.relative[k] - fitted[k] } else { 0.0 });
     Some(Fused {
-        work: std::array::from_fn(|k| f.x[k]),
-        pattern_sd: sd.pattern_sd,
-        temperature_sd: sd.temperature_sd,
-        scale: sd.scale,
+        work: std::array::from_fn(|k| work[k]),
+        pattern_sd: spreads.pattern_sd,
+        temperature_sd: spreads.temperature_sd,
+        scale: spreads.scale,
         residual,
-        log_likelihood: f.log_likelihood,
-        evidence: f.log_likelihood - without_pattern,
+        log_likelihood: best.log_likelihood,
+        evidence: best.log_likelihood - without_pattern,
     })
 }
 
@@ -242,7 +277,7 @@ pub fn outlier(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::speed_stage::Signature;
+    use crate::speed_stage::{Components, Signature};
 
     /// A signature that sees a pattern's half of the space well (as the low half orders do)
     /// and the rest not at all.
@@ -314,6 +349,48 @@ mod tests {
             / (0..CYLINDERS).map(|k| x[k] * x[k]).sum::<f64>();
         assert!((fused.scale - 1.1).abs() <= 0.15, "α {}", fused.scale);
         assert!((slope - 1.0).abs() < 0.1, "slope {slope}");
+    }
+
+    /// Gaussian draws (Box–Muller on a fixed linear congruential sequence).
+    fn normal_draws(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed;
+        let mut uniform = move || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+        };
+        move || (-2.0 * uniform().ln()).sqrt() * (std::f64::consts::TAU * uniform()).cos()
+    }
+
+    /// A pattern whose scale the speed sees only to about ±70 % (its noise that large against
+    /// A·x), temperatures that rise 1 per unit of work: over 24 draws of the speed's noise the
+    /// averaged estimate keeps the pattern's scale better than the likeliest grid point, which
+    /// lands wherever the nearly flat likelihood peaks along α·σp (RMS error of the slope of
+    /// estimate on truth: 0.17 averaged, 0.24 likeliest).
+    #[test]
+    fn a_weakly_seen_scale_is_averaged_not_picked() {
+        let x = pattern(4, 0.022);
+        let clean = observation(&x);
+        let noise_sd = 0.7 * clean.deviation.norm() / (COMPONENTS as f64).sqrt();
+        let mut draw = normal_draws(11);
+        let slope = |w: &Work| w.dot(&Work::from_column_slice(&x)) / x.iter().map(|v| v * v).sum::<f64>();
+        let (mut averaged, mut likeliest) = (0.0, 0.0);
+        let draws = 24;
+        for _ in 0..draws {
+            let mut obs = clean.clone();
+            // half of the noise the interval's, half the signature's calibration error at x's size
+            obs.covariance = SMatrix::identity() * (0.5 * noise_sd * noise_sd);
+            let size = (CYLINDERS - 1) as f64 * x.iter().map(|v| v * v).sum::<f64>() / CYLINDERS as f64;
+            obs.signature_noise = SVector::repeat(0.5 * noise_sd * noise_sd / size);
+            obs.deviation += Components::from_fn(|_, _| noise_sd * draw());
+            let fused = fuse(&obs, &reading(x)).expect("fit");
+            averaged += (slope(&Work::from_column_slice(&fused.work)) - 1.0).powi(2);
+            let size = (fused.work.iter().map(|w| w * w).sum::<f64>() / CYLINDERS as f64).sqrt();
+            let best = search(&obs, &reading(x), Some(size), 0..GRID).expect("fit").best;
+            likeliest += (slope(&best.x) - 1.0).powi(2);
+        }
+        let (averaged, likeliest) = ((averaged / draws as f64).sqrt(), (likeliest / draws as f64).sqrt());
+        assert!(averaged < 0.2, "averaged {averaged:.3}, likeliest {likeliest:.3}");
+        assert!(averaged < 0.85 * likeliest, "averaged {averaged:.3}, likeliest {likeliest:.3}");
     }
 
     /// A bias-like engine: uniform work, temperatures biased by 2 %: the speed sees nothing, so
