@@ -25,9 +25,10 @@
 //! the estimate's slope on the true pattern had an RMS error from 1 of 0.19, 0.20 and 0.16 at the
 //! likeliest point (0.70 to 1.47; flow engine 4 at 50 % load: α 0.70 where its temperatures
 //! rise 0.97 per unit of work, and the loop overshot to 0.7 % reversed), 0.08, 0.09 and 0.10
-//! averaged. The estimate
-//! carries its evidence: how much likelier the measurements are with a work pattern than with
-//! none (`WORK_EVIDENCE` gates the loop's steps).
+//! averaged.
+//!
+//! The estimate carries its evidence: how much likelier the measurements are with a work
+//! pattern than with none (`WORK_EVIDENCE` gates the loop's steps).
 
 use std::ops::AddAssign;
 
