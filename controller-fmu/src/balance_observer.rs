@@ -34,6 +34,11 @@ const ETA_PRIOR_WEIGHT: f64 = 1.0 / (0.2 * 0.2);
 /// The range η's estimate is held to: a longer injection always adds work, never more than its
 /// share of the mean's.
 const ETA_RANGE: (f64, f64) = (0.5, 1.1);
+/// Interval-to-interval changes after which their own excess scatter, not the calibration's
+/// bound, is the wander (two changes: four degrees of freedom per order). The bound is the
+/// calibration's run-to-run spread, up to some 600 times the block variance, and a prior of
+/// that size outweighs the few changes of a run.
+const WANDER_CHANGES: u32 = 2;
 /// Relative change of the fuel demand that starts the observer afresh.
 const OPERATING_POINT_CHANGE: f64 = 0.1;
 
@@ -54,6 +59,10 @@ pub struct BalanceObserver {
     gamma_denominator: f64,
     eta_numerator: f64,
     eta_denominator: f64,
+    /// Σ over the interval-to-interval changes of each order's excess scatter (squared residual
+    /// of the change less its blocks' variance, cosine and sine pooled), and their count
+    wander_excess: [f64; COMPONENTS],
+    changes: u32,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -62,7 +71,7 @@ struct LastStep {
     used: [bool; CYLINDERS],
     ratio: [f64; CYLINDERS],
     speed: [f64; COMPONENTS],
-    speed_noise: [f64; COMPONENTS],
+    block_noise: [f64; COMPONENTS],
 }
 
 /// The open-loop-referred means the fusion takes.
@@ -97,13 +106,28 @@ impl BalanceObserver {
         eta.clamp(ETA_RANGE.0, ETA_RANGE.1)
     }
 
-    /// Adds one step's changes to the least squares of η (speed) and γ (temperatures).
+    /// The wander an interval-to-interval change of component `r` carries beyond its blocks'
+    /// scatter: the calibration's bound `bound` until `WANDER_CHANGES` changes are in, then the
+    /// changes' own mean excess scatter.
+    fn wander(&self, r: usize, bound: f64) -> f64 {
+        if self.changes < WANDER_CHANGES {
+            bound
+        } else {
+            (self.wander_excess[r] / (2.0 * self.changes as f64)).clamp(0.0, bound)
+        }
+    }
+
+    /// Adds one step's changes to the least squares of η (speed) and γ (temperatures). Only the
+    /// speed's new noise enters a change (its blocks' scatter and the wander): what is fixed over
+    /// the run cancels, and weighting the changes by the calibration's spread as well made the
+    /// speed's information on η some 60 times too small, so that η stayed at its prior.
     fn learn(
         &mut self,
         obs: &SpeedObservation,
         temperature: &[f64; CYLINDERS],
         used: &[bool; CYLINDERS],
         q: &[f64; CYLINDERS],
+        eta: f64,
     ) {
         if let Some(last) = &self.last {
             for k in (0..CYLINDERS).filter(|&k| used[k] && last.used[k]) {
@@ -113,18 +137,29 @@ impl BalanceObserver {
             }
             let dq = Work::from_fn(|k, _| q[k] - last.ratio[k]);
             let a = obs.signature * dq;
+            let mut excess = [0.0; COMPONENTS];
             for r in 0..COMPONENTS {
-                let weight = 1.0 / (obs.interval_noise[r] + last.speed_noise[r]);
-                self.eta_numerator += a[r] * weight * (obs.deviation[r] - last.speed[r]);
+                let blocks = obs.block_noise[r] + last.block_noise[r];
+                let change = obs.deviation[r] - last.speed[r];
+                let weight = 1.0 / (blocks + self.wander(r, obs.wander[r]));
+                self.eta_numerator += a[r] * weight * change;
                 self.eta_denominator += a[r] * weight * a[r];
+                excess[r] = (change - eta * a[r]).powi(2) - blocks;
             }
+            // an order's cosine and sine part share their wander
+            for r in (0..COMPONENTS).step_by(2) {
+                let pooled = 0.5 * (excess[r] + excess[r + 1]);
+                self.wander_excess[r] += 2.0 * pooled;
+                self.wander_excess[r + 1] += 2.0 * pooled;
+            }
+            self.changes += 1;
         }
         self.last = Some(LastStep {
             temperature: *temperature,
             used: *used,
             ratio: *q,
             speed: std::array::from_fn(|r| obs.deviation[r]),
-            speed_noise: std::array::from_fn(|r| obs.interval_noise[r]),
+            block_noise: std::array::from_fn(|r| obs.block_noise[r]),
         });
     }
 
@@ -139,7 +174,7 @@ impl BalanceObserver {
         q: &[f64; CYLINDERS],
         eta_prior: f64,
     ) -> OpenLoopMeans {
-        self.learn(obs, temperature, used, q);
+        self.learn(obs, temperature, used, q, self.eta(eta_prior));
         let moved = obs.signature * Work::from_column_slice(q);
         for r in 0..COMPONENTS {
             self.speed_sum[r] += obs.deviation[r];
@@ -205,7 +240,8 @@ mod tests {
                 deviation: a * x,
                 covariance: Covariance::identity() * noise,
                 signature_noise: Components::zeros(),
-                interval_noise: Components::repeat(noise),
+                block_noise: Components::repeat(noise),
+                wander: Components::zeros(),
             };
             let t: [f64; CYLINDERS] = std::array::from_fn(|k| x0[k] + gamma_true * q[k] + 0.2);
             last = Some(observer.add(&obs, &t, &[true; CYLINDERS], &q, eta_prior));
@@ -252,5 +288,36 @@ mod tests {
         let x0 = Work::from_fn(|k, _| open_loop_pattern(k));
         let left = Work::from_fn(|k, _| (eta_true - means.eta) * q_sum[k] / 3.0);
         assert!((means.speed.deviation - a * (x0 + left)).norm() < 1e-9 * (a * x0).norm());
+    }
+
+    /// The changes' scatter beyond their blocks' is learned, whatever the calibration's bound:
+    /// 40 changes of an engine whose intervals each wander by W/2 (a change by W) beyond a block
+    /// noise B, the bound 100·W.
+    #[test]
+    fn the_wander_is_learned_from_the_changes() {
+        let (block, wander): (f64, f64) = (1e-10, 4e-10);
+        let a = Signature::from_fn(|r, k| 1e-3 * ((r + 1) as f64 * k as f64 * 0.3).cos());
+        let mut observer = BalanceObserver::default();
+        observer.follow(1e-3);
+        let mut state = 7u64;
+        let mut uniform = move || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+        };
+        let mut normal = move || (-2.0 * uniform().ln()).sqrt() * (std::f64::consts::TAU * uniform()).cos();
+        let q = [0.0; CYLINDERS];
+        for _ in 0..41 {
+            let obs = SpeedObservation {
+                signature: a,
+                deviation: Components::from_fn(|_, _| (block + 0.5 * wander).sqrt() * normal()),
+                covariance: Covariance::identity(),
+                signature_noise: Components::zeros(),
+                block_noise: Components::repeat(block),
+                wander: Components::repeat(100.0 * wander),
+            };
+            observer.add(&obs, &[0.0; CYLINDERS], &[true; CYLINDERS], &q, 0.9);
+        }
+        let learned: f64 = (0..COMPONENTS).map(|r| observer.wander(r, 100.0 * wander)).sum::<f64>() / COMPONENTS as f64;
+        assert!((learned / wander - 1.0).abs() < 0.3, "{learned:.3e} against {wander:.3e}");
     }
 }

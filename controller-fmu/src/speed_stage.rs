@@ -56,10 +56,12 @@ pub struct SpeedObservation {
     /// variance of each component of A·x per unit |x|²: the signature's own calibration error
     /// (the runs' spread over how strongly they moved each cylinder)
     pub signature_noise: Components,
-    /// the part of the noise that is new in each interval (its own blocks' scatter and the
-    /// engine's wander), without the fixed TDC and valve-flow tolerances: what a change from
-    /// one interval to the next carries
-    pub interval_noise: Components,
+    /// variance of each component from the scatter of the interval's own blocks: new in each
+    /// interval
+    pub block_noise: Components,
+    /// the calibration's run-to-run spread (variance): the most the engine's slow wander may add
+    /// from one interval to the next; the rest of it is fixed over a run
+    pub wander: Components,
 }
 
 impl SpeedObservation {
@@ -95,9 +97,12 @@ pub fn observe(orders: &OrderMeans, fuel: f64, speed: f64) -> Option<SpeedObserv
     let mix = |a: f64, b: f64| a + w * (b - a);
     let signature = Signature::from_fn(|r, k| mix(table::SIGNATURE[i][r][k], table::SIGNATURE[j][r][k]));
     let deviation = Components::from_fn(|r, _| orders.mean[r] - mix(table::BALANCED[i][r], table::BALANCED[j][r]));
-    // the run-to-run spread of the calibration is this interval's wander (the resonant orders
-    // follow the governor's slow speed changes; the table's own error, a mean of four runs, is
-    // within the bound)
+    // the run-to-run spread of the calibration: how far this run's half orders may lie from the
+    // table besides its blocks' scatter (the resonant orders follow the governor's slow speed
+    // changes; the table's own error, a mean of four runs, is within the bound). Most of it
+    // stays over a run: from one interval to the next, flow engine 4 of the benchmark at 50 %
+    // load (open loop, 17 intervals) scattered by 0.7–1.4 times the block error, while the
+    // spread is 3–25 times it; as-built engine 3 at 75 % by up to 4 times at order 4.5.
     let spread = Components::from_fn(|r, _| {
         let pair = r - r % 2;
         let square = |c: usize| mix(table::BALANCED_ERROR[i][c], table::BALANCED_ERROR[j][c]).powi(2);
@@ -113,7 +118,8 @@ pub fn observe(orders: &OrderMeans, fuel: f64, speed: f64) -> Option<SpeedObserv
     if !(deviation.iter().chain(covariance.iter()).all(|v| v.is_finite()) && measurement.iter().all(|&v| v > 0.0)) {
         return None;
     }
-    Some(SpeedObservation { signature, deviation, covariance, signature_noise, interval_noise: measurement })
+    let block_noise = Components::from_column_slice(&orders.variance);
+    Some(SpeedObservation { signature, deviation, covariance, signature_noise, block_noise, wander: spread })
 }
 
 /// The work pattern the speed alone implies (prior N(0, WORK_PRIOR²) per cylinder, zero mean):

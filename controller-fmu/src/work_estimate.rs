@@ -314,7 +314,8 @@ mod tests {
             deviation,
             covariance: SMatrix::identity() * 1e-12,
             signature_noise: SVector::zeros(),
-            interval_noise: SVector::repeat(1e-12),
+            block_noise: SVector::repeat(1e-12),
+            wander: SVector::zeros(),
         }
     }
 
