@@ -175,6 +175,12 @@ impl SynchronousSpeed {
         (self.visits[bin] >= LEARNED_AFTER).then(|| self.ratio[bin])
     }
 
+    /// Whether a cycle of the limit cycle was seen within the last `QUIET_CYCLES` cycles: the
+    /// crank speed of that time carries the governor's own modulation, not only the cylinders'.
+    pub fn quieting(&self) -> bool {
+        self.quiet_cycles > 0
+    }
+
     pub fn is_consistent(&self) -> bool {
         self.cycle.is_consistent() && self.ratio.len() == BINS && self.visits.len() == BINS
     }
@@ -202,7 +208,8 @@ mod tests {
     /// A learned engine whose tooth speed takes on a pattern within the cycle that the bins have
     /// not learned (1 %, ten periods per cycle: the governor's own fuel modulation): after the
     /// cycle it first shows in, the governor gets the cycle mean (within 0.1 % of the true speed),
-    /// not the pattern's excursions beyond the band (up to 0.85 %).
+    /// not the pattern's excursions beyond the band (up to 0.85 %), and the speed reads as
+    /// quieting (not before the pattern).
     #[test]
     fn an_oscillation_within_the_cycle_is_not_passed_on() {
         let omega = 157.0;
@@ -211,12 +218,14 @@ mod tests {
         let mut angle: f64 = 0.0;
         let cycle_time = CYCLE / omega;
         let (mut passed_before, mut worst_after): (f64, f64) = (0.0, 0.0);
+        let mut quiet_before = false;
         for n in 0..20_000 {
             let t = n as f64 * step;
             angle += omega * step;
             let wave = if t >= 15.0 { 0.01 * (10.0 * angle).sin() } else { 0.0 };
             let cleaned = s.sample(t, angle % CYCLE, omega * (1.0 + wave), Learning::Follow);
             let deviation = (cleaned / omega - 1.0).abs();
+            quiet_before |= t < 15.0 && s.quieting();
             if (15.0..15.0 + cycle_time).contains(&t) {
                 passed_before = passed_before.max(deviation);
             } else if (15.0 + 2.5 * cycle_time..15.0 + 20.0 * cycle_time).contains(&t) {
@@ -225,6 +234,7 @@ mod tests {
         }
         assert!(passed_before > 0.005, "{passed_before}");
         assert!(worst_after < 1e-3, "{worst_after}");
+        assert!(!quiet_before && s.quieting());
     }
 
     /// A shaft at constant speed whose tooth speed reads a fixed pattern per bin (ring errors,
