@@ -335,11 +335,12 @@ impl ControllerModel {
             && (v.real(p.engine_speed) - self.governor.reference).abs()
                 <= v.real(q.regulation_band) * self.governor.reference;
         let speed_stage = v.boolean(q.speed_stage);
-        // an interval with a burst of the governor's limit cycle in it measures the governor:
-        // TDC engine 6 of the benchmark at 25 % load had bursts at 10–13 s, its first interval
-        // read `speed_cv` 0.020 (0.004 after), and strategy 1 started on it and ended at 0.28 %
-        // against 0.09 % open loop
-        let quiet = self.governor_speed.quieting();
+        // under strategy 1 an interval with a burst of the governor's limit cycle in it measures
+        // the governor: TDC engine 6 of the benchmark at 25 % load had bursts at 10–13 s, its
+        // first interval read `speed_cv` 0.020 (0.004 after), and strategy 1 started on it and
+        // ended at 0.28 % against 0.09 % open loop. The pressure loop's cut-outs read as bursts
+        // and hold the bins relearning, which would keep its `speed_cv` from ever being measured.
+        let quiet = strategy == 1 && self.governor_speed.quieting();
         let analysed = self.analysis_due(time, valid && steady && !quiet, v.real(q.compensation_interval));
         let observation = if analysed { self.speed_observation(v, fuel, &shielded) } else { None };
         if analysed {
