@@ -115,10 +115,13 @@ pub fn observe(orders: &OrderMeans, fuel: f64, speed: f64) -> Option<SpeedObserv
     let covariance = Covariance::from_diagonal(&measurement)
         + shift * shift.transpose() * (TDC_TOLERANCE * TDC_TOLERANCE)
         + charge * charge.transpose() * (VALVE_FLOW_TOLERANCE * VALVE_FLOW_TOLERANCE);
-    if !(deviation.iter().chain(covariance.iter()).all(|v| v.is_finite()) && measurement.iter().all(|&v| v > 0.0)) {
+    let block_noise = Components::from_column_slice(&orders.variance);
+    // a change between intervals is weighted by its blocks' scatter (balance_observer.rs): an
+    // interval without any (a speed held constant by the master) observes nothing
+    let scattered = block_noise.iter().all(|&v| v > 0.0 && v.is_finite());
+    if !(deviation.iter().chain(covariance.iter()).all(|v| v.is_finite()) && scattered) {
         return None;
     }
-    let block_noise = Components::from_column_slice(&orders.variance);
     Some(SpeedObservation { signature, deviation, covariance, signature_noise, block_noise, wander: spread })
 }
 
