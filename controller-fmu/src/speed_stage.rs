@@ -175,7 +175,10 @@ mod tests {
         // the half orders see about a sixth of it through the calibration's noise
         assert!(seen[4] > 0.1 * 0.0285 && seen[4] < 0.0285, "{}", seen[4]);
         assert!(cv(&obs) > 10.0 * cv(&balanced));
-        // away from the calibration speed there is no observation
+        // away from the calibration speed there is no observation, nor from blocks that do not
+        // scatter (a speed the master holds constant)
         assert!(observe(&orders_for(&x, fuel), fuel, 0.9 * speed).is_none());
+        let held = OrderMeans { variance: [0.0; COMPONENTS], ..orders_for(&x, fuel) };
+        assert!(observe(&held, fuel, speed).is_none());
     }
 }
