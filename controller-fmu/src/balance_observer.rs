@@ -60,9 +60,8 @@ pub struct BalanceObserver {
     eta_numerator: f64,
     eta_denominator: f64,
     /// Σ over the interval-to-interval changes of each order's excess scatter (squared residual
-    /// of the change less its blocks' variance, cosine and sine pooled), and their count
+    /// of the change less its blocks' variance, cosine and sine pooled)
     wander_excess: [f64; COMPONENTS],
-    changes: u32,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -110,10 +109,12 @@ impl BalanceObserver {
     /// scatter: the calibration's bound `bound` until `WANDER_CHANGES` changes are in, then the
     /// changes' own mean excess scatter.
     fn wander(&self, r: usize, bound: f64) -> f64 {
-        if self.changes < WANDER_CHANGES {
+        // every step after the first added a change
+        let changes = self.steps.saturating_sub(1);
+        if changes < WANDER_CHANGES {
             bound
         } else {
-            (self.wander_excess[r] / (2.0 * self.changes as f64)).clamp(0.0, bound)
+            (self.wander_excess[r] / (2.0 * changes as f64)).clamp(0.0, bound)
         }
     }
 
@@ -152,7 +153,6 @@ impl BalanceObserver {
                 self.wander_excess[r] += 2.0 * pooled;
                 self.wander_excess[r + 1] += 2.0 * pooled;
             }
-            self.changes += 1;
         }
         self.last = Some(LastStep {
             temperature: *temperature,
