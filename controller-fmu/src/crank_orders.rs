@@ -7,14 +7,23 @@
 //! which repeat every revolution and so never reach the half orders: those ten real components
 //! are what the ring tells about the cylinders without learning its teeth.
 //!
-//! The coefficient ∮ δ e^(−imθ/2) dθ / ∮ dθ is summed by the trapezoidal rule in angle over the
-//! samples at the communication points, ω̄ the sliding 720° mean (so a slow drift of the speed
-//! leaves a constant, not a half order). Sums close in blocks of whole cycles; the spread of the
-//! block means gives each coefficient's noise (cyclic variation, jitter) for the estimator.
+//! A tooth speed is the shaft's mean over the tooth behind the last edge, so each tooth enters
+//! once, at that tooth's nominal angle, whenever a communication point reads it (at 1 ms and
+//! rated speed every third tooth, the same teeth in both revolutions): what repeats every
+//! revolution then cancels at the half orders exactly. Taken at the sample's own angle instead
+//! (the trapezoidal rule over the communication points), a tooth's value moved with the sample's
+//! time, which differs between the two revolutions, and the firing ripple's and the ring's
+//! tooth-to-tooth steps (about 1 % each) leaked into the half orders: on balanced engines at 75 %
+//! load the half orders differed from engine to engine by 0.7–6e-5 (order 4.5 most), by 0.2–0.6e-5
+//! read by tooth (with the ring's spacing taken out of the speed, tooth_spacing.rs).
+//! ω̄ is the sliding 720° mean (a slow drift of the speed leaves a constant, not a half order).
+//! Sums close in blocks of whole cycles; the spread of the block means gives each coefficient's
+//! noise (cyclic variation, jitter) for the estimator.
 
 use serde::{Deserialize, Serialize};
 
 use crate::cycle_speed::CycleSpeed;
+use crate::synchronous_speed::TEETH;
 
 const CYCLE: f64 = 4.0 * std::f64::consts::PI;
 /// Cycle orders analysed (half orders m/2 per revolution).
@@ -25,6 +34,14 @@ pub const COMPONENTS: usize = 2 * ORDERS.len();
 const BLOCK_ANGLE: f64 = 8.0 * CYCLE;
 /// Fewest blocks for a mean and its noise.
 const MIN_BLOCKS: u32 = 3;
+/// Nominal angle between the ring's edges, rad.
+const PITCH: f64 = CYCLE / (2 * TEETH) as f64;
+
+/// The cycle's tooth (0 .. 2·TEETH) whose speed a sample at ECU angle `crank_angle` reads: that
+/// of the last edge (a clock held at the next edge still reads the tooth before it).
+fn tooth_of(crank_angle: f64) -> usize {
+    (((crank_angle - 1e-9).rem_euclid(CYCLE) / PITCH) as usize).min(2 * TEETH - 1)
+}
 
 /// The mean coefficients over an interval and the variance of each mean.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -38,10 +55,13 @@ pub struct OrderMeans {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct CrankOrders {
     cycle: CycleSpeed,
-    /// last sample: cycle angle and the relative deviation's terms at each component
-    last: Option<(f64, [f64; COMPONENTS])>,
+    /// the last sample's angle clock and the tooth it read
+    last: Option<(f64, usize)>,
     block: [f64; COMPONENTS],
+    /// crank angle turned in the block (it closes after `BLOCK_ANGLE`)
     block_angle: f64,
+    /// angle of the teeth read in the block
+    block_teeth: f64,
     sum: [f64; COMPONENTS],
     sum_squares: [f64; COMPONENTS],
     blocks: u32,
@@ -54,6 +74,7 @@ impl Default for CrankOrders {
             last: None,
             block: [0.0; COMPONENTS],
             block_angle: 0.0,
+            block_teeth: 0.0,
             sum: [0.0; COMPONENTS],
             sum_squares: [0.0; COMPONENTS],
             blocks: 0,
@@ -84,26 +105,36 @@ impl CrankOrders {
             self.last = None;
             return;
         }
-        let now = terms(crank_angle, tooth_speed / mean - 1.0);
-        if let Some((last_angle, last)) = self.last {
-            let step = (crank_angle - last_angle).rem_euclid(CYCLE);
-            if step < 0.5 * CYCLE {
-                for i in 0..COMPONENTS {
-                    self.block[i] += 0.5 * (last[i] + now[i]) * step;
+        let tooth = tooth_of(crank_angle);
+        let new_tooth = match self.last {
+            Some((last_angle, last_tooth)) => {
+                let step = (crank_angle - last_angle).rem_euclid(CYCLE);
+                if step < 0.5 * CYCLE {
+                    self.block_angle += step;
                 }
-                self.block_angle += step;
+                tooth != last_tooth
             }
+            None => true,
+        };
+        self.last = Some((crank_angle, tooth));
+        if new_tooth {
+            let centre = ((tooth as f64 - 0.5) * PITCH).rem_euclid(CYCLE);
+            let now = terms(centre, tooth_speed / mean - 1.0);
+            for (sum, term) in self.block.iter_mut().zip(now) {
+                *sum += term * PITCH;
+            }
+            self.block_teeth += PITCH;
         }
-        self.last = Some((crank_angle, now));
-        if self.block_angle >= BLOCK_ANGLE {
+        if self.block_angle >= BLOCK_ANGLE && self.block_teeth > 0.0 {
             for i in 0..COMPONENTS {
-                let m = self.block[i] / self.block_angle;
+                let m = self.block[i] / self.block_teeth;
                 self.sum[i] += m;
                 self.sum_squares[i] += m * m;
             }
             self.blocks += 1;
             self.block = [0.0; COMPONENTS];
             self.block_angle = 0.0;
+            self.block_teeth = 0.0;
         }
     }
 
@@ -126,6 +157,7 @@ impl CrankOrders {
     pub fn restart(&mut self) {
         self.block = [0.0; COMPONENTS];
         self.block_angle = 0.0;
+        self.block_teeth = 0.0;
         self.sum = [0.0; COMPONENTS];
         self.sum_squares = [0.0; COMPONENTS];
         self.blocks = 0;
@@ -139,39 +171,97 @@ impl CrankOrders {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::synchronous_speed::{Learning, SynchronousSpeed};
+    use crate::tooth_spacing::ToothSpacing;
+    use std::f64::consts::PI;
 
-    /// A shaft whose speed carries a known 0.1 % half order 1.5 (m = 3) at a known phase, the
-    /// firing order (m = 10) and a per-revolution ring pattern (integer orders): the m = 3
-    /// coefficient comes out as a/2·e^(−iφ) (a cosine's share at +m), the other half orders
-    /// near 0 — the ring's pattern does not leak into them.
+    /// The shaft's speed over the mean, by crank angle: a 2 % firing ripple with its second
+    /// harmonic, and 0.1 % at every half order 0.5 .. 19.5.
+    fn shape(th: f64) -> f64 {
+        let half: f64 = (0..20).map(|h| 1e-3 * ((h as f64 + 0.5) * th + h as f64).cos()).sum();
+        1.0 + 0.02 * (10.0 * th).sin() + 0.01 * (20.0 * th).sin() + half
+    }
+
+    /// The half orders of `shape` read through a 120-tooth ring with edge errors of `edge_sd`
+    /// rad (a fixed pseudo-random ring), sampled at 1 ms by an ECU angle clock that runs on from
+    /// each edge at the last tooth speed, the tooth speed with the spacing the synchronous speed
+    /// has learned taken out, at every `every`-th 0.1 ms step; the means over 20..60 s.
+    fn read(edge_sd: f64, every: usize) -> OrderMeans {
+        let pitch = 2.0 * PI / TEETH as f64;
+        let mut e: Vec<f64> = (0..TEETH).map(|i| ((i as f64 * 12.9898).sin() * 43758.5453).fract() - 0.5).collect();
+        let mean = e.iter().sum::<f64>() / TEETH as f64;
+        let rms = (e.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / TEETH as f64).sqrt();
+        e.iter_mut().for_each(|x| *x = (*x - mean) / rms * edge_sd);
+        let edge_angle = |j: usize| j as f64 * pitch + e[j % TEETH];
+        let omega = 157.0;
+        let step = 1e-4;
+        let mut speed = SynchronousSpeed::default();
+        let mut spacing = ToothSpacing::default();
+        let mut orders = CrankOrders::default();
+        let (mut theta, mut t) = (0.0f64, 0.0);
+        let (mut next, mut last_edge_time, mut tooth_speed, mut last) = (1usize, 0.0, omega, 0usize);
+        for n in 0..600_000 {
+            let dtheta = omega * shape(theta) * step;
+            while edge_angle(next) < theta + dtheta {
+                let crossing = t + (edge_angle(next) - theta) / dtheta * step;
+                tooth_speed = pitch / (crossing - last_edge_time);
+                last_edge_time = crossing;
+                last = next;
+                next += 1;
+            }
+            theta += dtheta;
+            t += step;
+            if n % every != every - 1 {
+                continue;
+            }
+            let clock = (last % (2 * TEETH)) as f64 * pitch + (tooth_speed * (t - last_edge_time)).min(pitch);
+            if n % 100 == 99 {
+                spacing.update(&speed);
+            }
+            orders.sample(t, clock, spacing.tooth_speed(clock, tooth_speed));
+            speed.sample(t, clock, tooth_speed, Learning::Follow);
+            if n == 200_000 {
+                orders.take();
+            }
+        }
+        orders.take().expect("blocks")
+    }
+
+    /// The shape's coefficients over the angle, the mean speed being the mean over time.
+    fn truth() -> [f64; COMPONENTS] {
+        let n = 200_000;
+        let angle = |i: usize| (i as f64 + 0.5) / n as f64 * CYCLE;
+        let time: f64 = (0..n).map(|i| 1.0 / shape(angle(i))).sum::<f64>() / n as f64;
+        let mut out = [0.0; COMPONENTS];
+        for i in 0..n {
+            let terms = terms(angle(i), shape(angle(i)) * time - 1.0);
+            out.iter_mut().zip(terms).for_each(|(o, t)| *o += t / n as f64);
+        }
+        out
+    }
+
+    /// Read by tooth at 1 ms (every third tooth) and at 0.1 ms (every tooth), the half orders of
+    /// a shaft whose firing ripple moves its speed by about 1 % from tooth to tooth come out
+    /// within 4 % of the true coefficients (the tooth's mean over time mixes ripple and half
+    /// orders at second order: about 2 %), through an ideal ring and through one of 0.02° per
+    /// edge; each sample's value taken at its own angle was off by 17 % at 1 ms. The ring moves
+    /// the reading by less than 0.5 % of it.
     #[test]
-    fn a_known_half_order_is_recovered_and_the_ring_stays_out() {
-        for step in [1e-4, 1e-3] {
-            let omega = 157.0;
-            let (a, phase) = (1e-3, 0.7);
-            let shape = |th: f64| {
-                1.0 + a * (1.5 * th - phase).cos() + 0.004 * (5.0 * th).cos() + 0.003 * (7.0 * th + 0.3).sin()
-            };
-            let mut orders = CrankOrders::default();
-            let mut angle = 0.0f64;
-            for n in 0..40_000 {
-                let t = n as f64 * step;
-                angle += omega * shape(angle) * step;
-                let ring = 1.0 + 0.005 * (angle.rem_euclid(2.0 * std::f64::consts::PI) * 60.0).floor().sin();
-                orders.sample(t, angle.rem_euclid(CYCLE), omega * shape(angle) * ring);
-                if n == 20_000 {
-                    orders.take();
-                }
-            }
-            let means = orders.take().expect("blocks");
-            let (re, im) = (means.mean[2], means.mean[3]);
-            // the angle turns at a varying rate, so the expected value is to first order
-            let expected = (0.5 * a * phase.cos(), -0.5 * a * phase.sin());
-            assert!((re - expected.0).abs() < 0.03 * a && (im - expected.1).abs() < 0.03 * a, "{step}: {re} {im}");
-            for i in [0, 1, 4, 5, 6, 7, 8, 9] {
-                assert!(means.mean[i].abs() < 0.03 * a, "{step}: component {i}: {}", means.mean[i]);
-            }
-            assert!(means.variance.iter().all(|&v| v.is_finite() && v >= 0.0));
+    fn half_orders_read_by_tooth_keep_the_ripple_and_the_ring_out() {
+        let truth = truth();
+        let size = truth.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let off = |a: &OrderMeans, b: &[f64; COMPONENTS]| {
+            (0..COMPONENTS).map(|i| (a.mean[i] - b[i]).powi(2)).sum::<f64>().sqrt() / size
+        };
+        for every in [10, 1] {
+            let ideal = read(0.0, every);
+            let ring = read(0.02 * PI / 180.0, every);
+            let (ideal_off, ring_off, share) = (off(&ideal, &truth), off(&ring, &truth), off(&ring, &ideal.mean));
+            println!(
+                "every {every}: off the truth {ideal_off:.3} (ideal ring), {ring_off:.3}; the ring's share {share:.4}"
+            );
+            assert!(ideal_off < 0.04 && ring_off < 0.04 && share < 0.005, "{every}");
+            assert!(ring.variance.iter().all(|&v| v.is_finite() && v >= 0.0));
         }
     }
 }

@@ -197,9 +197,7 @@ impl ControllerModel {
             );
         }
 
-        if v.integer(p.strategy) == 2 {
-            self.tooth_spacing.update(&self.governor_speed);
-        }
+        self.tooth_spacing.update(&self.governor_speed);
         let ratio = self.uniformity(v, time, governed.fuel, log);
         let map = map_settings(v, p);
         let rail_pressure = v.real(p.rail_pressure);
@@ -244,7 +242,10 @@ impl ControllerModel {
     /// task).
     fn sample_speed(&mut self, v: &Values, time: f64) {
         let p = ports();
-        self.orders.sample(time, v.real(p.crank_angle), v.real(p.crank_speed));
+        let angle = v.real(p.crank_angle);
+        // the ring's spacing behind the tooth taken out of its speed (learned by the governor's
+        // synchronous speed; at 75 % load it halves the half orders' engine-to-engine spread)
+        self.orders.sample(time, angle, self.tooth_spacing.tooth_speed(angle, v.real(p.crank_speed)));
     }
 
     /// Closes an analysis interval of the half orders every `interval` of steady running (the

@@ -78,6 +78,15 @@ impl ToothSpacing {
         edge + (crank_angle - edge) * (1.0 + self.spacing_error[tooth])
     }
 
+    /// The tooth speed read at ECU angle `crank_angle` with the ring's spacing behind that tooth
+    /// taken out: the tooth period spans P(1 + δᵢ), so the speed reads 1/(1 + δᵢ) of the shaft's.
+    #[inline]
+    pub fn tooth_speed(&self, crank_angle: f64, tooth_speed: f64) -> f64 {
+        // the tooth of the last edge; a clock held at the next edge still reads the tooth before
+        let tooth = (((crank_angle - 1e-9) / PITCH).floor().max(0.0) as usize) % TEETH;
+        tooth_speed * (1.0 + self.spacing_error[tooth])
+    }
+
     pub fn is_consistent(&self) -> bool {
         self.spacing_error.len() == TEETH
     }
