@@ -16,6 +16,9 @@ benchmark uses), at rated speed and four loads, open loop. At each load:
   the response is not quite linear, and an intercept fitted through the perturbed runs misses
   the balanced engine by several of its spreads).
 
+- the signature's error on whole patterns: six engines with a random flow pattern (σ 3 %, one per
+  seed), each one's half orders against y0 + A·work.
+
 The table is keyed by the governor's fuel demand (`fuel_demand`), which the ECU knows.
 
     .venv/bin/python scripts/speed_calibration.py      (after scripts/build; about 15 minutes)
@@ -45,6 +48,8 @@ FAMILIES = {
     "shift": ("tdc_offset", (np.radians(0.5),)),
     "charge": ("port_flow_deviation", (0.04,)),
 }
+# the validation engines' injector spread (the size of an as-built engine's flow errors)
+VALIDATION_SPREAD = 0.03
 COMPONENTS = 10
 CYLINDERS = range(1, 21)
 # the controller's analysis intervals close every compensation_interval (8 s) of steady running
@@ -98,7 +103,30 @@ def calibrate(engine, controller, load):
     # how strongly the runs moved each cylinder's work: A's error per entry is the spread over
     # its square root, which the stage adds to its noise
     design = float(np.mean(np.sum(x[:20] ** 2, axis=1)))
-    return fuel, y0, spread, signature, speed, nuisance[:, :20], nuisance[:, 20:], design
+    error = validate(engine, controller, load, y0, signature, spread)
+    return fuel, y0, spread, signature, speed, nuisance[:, :20], nuisance[:, 20:], design, error
+
+
+def validate(engine, controller, load, y0, signature, spread):
+    """How well the signature predicts the half orders of engines whose every injector is off
+    (the balanced engine with a random flow pattern, σ `VALIDATION_SPREAD`, one per seed): the
+    variance of y − y0 − A·work beyond the balanced runs' spread, per unit |work|², pooled over
+    each order's cosine and sine part. The signature is recorded one cylinder at a time; a whole
+    pattern moves the shaft by more than the sum of its cylinders' signatures."""
+    misses, sizes = [], []
+    for seed in SEEDS:
+        rng = np.random.default_rng(seed)
+        pattern = {f"injector_deviation[{k}]": float(d) for k, d in zip(CYLINDERS, rng.normal(0.0, VALIDATION_SPREAD, 20))}
+        y, _, _, imep, _ = run(engine, controller, load, {**BALANCED, "seed": seed, **pattern})
+        work = imep / imep.mean() - 1.0
+        misses.append((y - y0 - signature @ work) ** 2 - spread ** 2)
+        sizes.append(float(work @ work))
+    per_component = np.mean(misses, axis=0) / np.mean(sizes)
+    pooled = np.repeat(0.5 * (per_component[0::2] + per_component[1::2]), 2)
+    error = np.maximum(pooled, 0.0)
+    print(f"load {load:.0%}: signature error (rms per unit |work|) "
+          f"{np.array2string(np.sqrt(error), formatter={'float': '{:.1e}'.format})}", file=sys.stderr, flush=True)
+    return error
 
 
 def write(rows, speed):
@@ -109,8 +137,8 @@ def write(rows, speed):
         "//! half-order components (`speed_order`), BALANCED_ERROR their spread from run to run; SIGNATURE:",
         "//! each component's response to one cylinder's relative work (rows: components, columns:",
         "//! cylinders A1..A10, B1..B10), SIGNATURE_DESIGN how strongly the runs moved each cylinder's",
-        "//! work; SHIFT_SIGNATURE to its TDC shift (per rad) and",
-        "//! CHARGE_SIGNATURE to its valve-flow error (per unit), each at equal work.",
+        "//! work, SIGNATURE_ERROR its error on whole patterns; SHIFT_SIGNATURE to its TDC shift (per rad)",
+        "//! and CHARGE_SIGNATURE to its valve-flow error (per unit), each at equal work.",
         "",
         "/// Mean engine speed of the calibration, rad/s.",
         f"pub const CALIBRATION_SPEED: f64 = {speed:.4f};",
@@ -126,6 +154,12 @@ def write(rows, speed):
         "#[rustfmt::skip]",
         f"pub const BALANCED_ERROR: [[f64; 10]; {len(rows)}] = [",
         *[f"    {rust_array(r[2])}," for r in rows],
+        "];",
+        "/// The signature's error on whole patterns (engines with every injector off): variance of each",
+        "/// component per unit |work|² beyond the balanced spread.",
+        "#[rustfmt::skip]",
+        f"pub const SIGNATURE_ERROR: [[f64; 10]; {len(rows)}] = [",
+        *[f"    {rust_array(r[8])}," for r in rows],
         "];",
     ]
     for name, column in (("SIGNATURE", 3), ("SHIFT_SIGNATURE", 5), ("CHARGE_SIGNATURE", 6)):

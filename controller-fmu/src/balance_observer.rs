@@ -138,14 +138,16 @@ impl BalanceObserver {
             }
             let dq = Work::from_fn(|k, _| q[k] - last.ratio[k]);
             let a = obs.signature * dq;
+            // the signature's own error on the step's work pattern, η·Δq
+            let moved = eta * eta * dq.norm_squared();
             let mut excess = [0.0; COMPONENTS];
             for r in 0..COMPONENTS {
                 let blocks = obs.block_noise[r] + last.block_noise[r];
                 let change = obs.deviation[r] - last.speed[r];
-                let weight = 1.0 / (blocks + self.wander(r, obs.wander[r]));
+                let weight = 1.0 / (blocks + self.wander(r, obs.wander[r]) + obs.signature_noise[r] * moved);
                 self.eta_numerator += a[r] * weight * change;
                 self.eta_denominator += a[r] * weight * a[r];
-                excess[r] = (change - eta * a[r]).powi(2) - blocks;
+                excess[r] = (change - eta * a[r]).powi(2) - blocks - obs.signature_noise[r] * moved;
             }
             // an order's cosine and sine part share their wander
             for r in (0..COMPONENTS).step_by(2) {
@@ -219,6 +221,19 @@ mod tests {
     /// whose work moves `eta_true` and temperatures `gamma_true` per unit ratio, measured with
     /// the speed noise `noise` new in each interval; the observer starts from η = `eta_prior`.
     fn three_steps(eta_true: f64, gamma_true: f64, eta_prior: f64, noise: f64) -> Steps {
+        three_steps_through(eta_true, gamma_true, eta_prior, noise, &Signature::zeros(), 0.0)
+    }
+
+    /// The same through a shaft whose response is the calibrated signature plus `miss`, with
+    /// `signature_noise` (variance per unit |work|²) declared for it.
+    fn three_steps_through(
+        eta_true: f64,
+        gamma_true: f64,
+        eta_prior: f64,
+        noise: f64,
+        miss: &Signature,
+        signature_noise: f64,
+    ) -> Steps {
         let x0: [f64; CYLINDERS] = std::array::from_fn(open_loop_pattern);
         let a = Signature::from_fn(|r, k| 1e-3 * ((r + 1) as f64 * k as f64 * 0.3).cos());
         let mut observer = BalanceObserver::default();
@@ -237,9 +252,9 @@ mod tests {
             let x = Work::from_fn(|k, _| x0[k] + eta_true * q[k]);
             let obs = SpeedObservation {
                 signature: a,
-                deviation: a * x,
+                deviation: (a + miss) * x,
                 covariance: Covariance::identity() * noise,
-                signature_noise: Components::zeros(),
+                signature_noise: Components::repeat(signature_noise),
                 block_noise: Components::repeat(noise),
                 wander: Components::zeros(),
             };
@@ -288,6 +303,24 @@ mod tests {
         let x0 = Work::from_fn(|k, _| open_loop_pattern(k));
         let left = Work::from_fn(|k, _| (eta_true - means.eta) * q_sum[k] / 3.0);
         assert!((means.speed.deviation - a * (x0 + left)).norm() < 1e-9 * (a * x0).norm());
+    }
+
+    /// A shaft that answers the loop's steps otherwise than the calibrated signature: every
+    /// entry off by as much as the signature's own entries (1e-3 rms, a fixed pseudo-random
+    /// draw), which the observation declares as the signature's error. Weighted by their blocks
+    /// alone the changes take that miss for the loop's steps doing less than they do (η 0.50, the
+    /// range's floor, against a true 0.8); with the error declared they weigh about as much as
+    /// the prior 0.9, and η is 0.67.
+    #[test]
+    fn a_signature_error_is_not_taken_for_the_steps() {
+        let sd = 1e-3;
+        let hash = |r: usize, k: usize| ((r * 31 + k) as f64 * 12.9898).sin() * 43758.5453;
+        let miss = Signature::from_fn(|r, k| sd * 12f64.sqrt() * (hash(r, k).fract().abs() - 0.5));
+        let noise = 1e-12;
+        let blind = three_steps_through(0.8, 1.2, 0.9, noise, &miss, 0.0).means.eta;
+        let aware = three_steps_through(0.8, 1.2, 0.9, noise, &miss, sd * sd).means.eta;
+        println!("η {blind:.3} with the blocks alone, {aware:.3} with the signature's error");
+        assert!((aware - 0.8).abs() < 0.5 * (blind - 0.8).abs(), "{blind} {aware}");
     }
 
     /// The changes' scatter beyond their blocks' is learned, whatever the calibration's bound:

@@ -141,6 +141,15 @@ impl FuelCompensation {
         false
     }
 
+    /// An interval measured before the loop started (`spread` of the ratios in force, the
+    /// open-loop ones): the best to go back to if the steps make things worse.
+    pub fn measure_unstarted(&mut self, spread: f64) {
+        if spread < self.best_spread * (1.0 - IMPROVEMENT) {
+            self.best_spread = spread;
+            self.best_ratio = self.ratio;
+        }
+    }
+
     /// One compensation step; `spread` is the uniformity measure (lower is better) of the ratios
     /// in force until now, which the counter judges progress by. Returns whether the counter has
     /// now stopped the loop (and put back the best ratios).
@@ -269,6 +278,24 @@ mod tests {
         assert!(c.step(&error, 2.0, &all, &all, &s));
         assert!(c.frozen);
         assert_eq!(c.ratio, after_first);
+    }
+
+    /// An interval that starts the loop far worse than the open-loop ones before it does not
+    /// become the best: the steps on it that stay worse end at the open-loop ratios (without the
+    /// open-loop intervals the first step's ratios were the best, 0.0011 against 0.0056).
+    #[test]
+    fn the_open_loop_intervals_are_the_first_best() {
+        let s = settings();
+        let mut c = FuelCompensation::default();
+        let all = [true; CYLINDERS];
+        c.measure_unstarted(0.0007);
+        c.measure_unstarted(0.0006);
+        let mut error = [0.0; CYLINDERS];
+        error[4] = 0.02;
+        assert!(!c.step(&error, 0.0056, &all, &all, &s));
+        assert!(c.ratio != [1.0; CYLINDERS]);
+        assert!(c.step(&error, 0.0011, &all, &all, &s));
+        assert_eq!(c.ratio, [1.0; CYLINDERS]);
     }
 
     /// One interval clearly worse between good ones does not stop the loop.

@@ -394,6 +394,13 @@ impl ControllerModel {
                     // with the speed stage the counter judges by what the speed sees, which the
                     // temperatures cannot talk it out of
                     let spread = if speed_stage && observation.is_some() { self.speed_cv } else { spread };
+                    // the open-loop intervals before the start are the counter's first best: an
+                    // interval that starts the loop may itself be an outlier (thermocouple-bias
+                    // engine 4 at rated load: speed_cv 0.0006, then 0.0056 over one interval,
+                    // one step on it and 0.0011 after, taken as the best: 0.12 % → 0.45 %)
+                    if speed_stage && observation.is_some() && !self.compensation_started {
+                        self.exhaust_loop.measure_unstarted(spread);
+                    }
                     if self.compensation_started
                         && self.exhaust_loop.step(&error, spread, &stats.used, &active, &s)
                         && log.wants(Status::Ok, "logEvents")

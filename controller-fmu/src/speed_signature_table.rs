@@ -4,8 +4,8 @@
 //! half-order components (`speed_order`), BALANCED_ERROR their spread from run to run; SIGNATURE:
 //! each component's response to one cylinder's relative work (rows: components, columns:
 //! cylinders A1..A10, B1..B10), SIGNATURE_DESIGN how strongly the runs moved each cylinder's
-//! work; SHIFT_SIGNATURE to its TDC shift (per rad) and
-//! CHARGE_SIGNATURE to its valve-flow error (per unit), each at equal work.
+//! work, SIGNATURE_ERROR its error on whole patterns; SHIFT_SIGNATURE to its TDC shift (per rad)
+//! and CHARGE_SIGNATURE to its valve-flow error (per unit), each at equal work.
 
 /// Mean engine speed of the calibration, rad/s.
 pub const CALIBRATION_SPEED: f64 = 157.0802;
@@ -27,6 +27,15 @@ pub const BALANCED_ERROR: [[f64; 10]; 4] = [
     [5.959177e-06, 6.161848e-06, 3.098074e-06, 3.045454e-06, 3.650391e-06, 4.206995e-06, 3.418967e-06, 4.099660e-06, 4.122130e-06, 5.538491e-06],
     [1.568238e-05, 4.880865e-06, 4.404772e-06, 4.848664e-06, 7.079657e-06, 7.200456e-06, 1.094293e-05, 6.093064e-06, 8.081036e-06, 5.205332e-06],
     [7.939369e-05, 5.497671e-05, 8.789081e-06, 1.052376e-05, 8.228050e-06, 9.967694e-06, 9.213634e-06, 6.774016e-06, 1.551440e-05, 1.045542e-05],
+];
+/// The signature's error on whole patterns (engines with every injector off): variance of each
+/// component per unit |work|² beyond the balanced spread.
+#[rustfmt::skip]
+pub const SIGNATURE_ERROR: [[f64; 10]; 4] = [
+    [1.635127e-09, 1.635127e-09, 5.209176e-09, 5.209176e-09, 2.332968e-10, 2.332968e-10, 5.608965e-09, 5.608965e-09, 2.095311e-09, 2.095311e-09],
+    [3.946781e-09, 3.946781e-09, 1.979733e-09, 1.979733e-09, 2.373707e-10, 2.373707e-10, 2.401711e-09, 2.401711e-09, 2.679769e-09, 2.679769e-09],
+    [1.189903e-08, 1.189903e-08, 6.861943e-09, 6.861943e-09, 0.000000e+00, 0.000000e+00, 8.150206e-10, 8.150206e-10, 1.410399e-08, 1.410399e-08],
+    [5.776271e-06, 5.776271e-06, 2.128886e-07, 2.128886e-07, 1.355305e-07, 1.355305e-07, 1.152064e-07, 1.152064e-07, 1.263502e-06, 1.263502e-06],
 ];
 #[rustfmt::skip]
 pub const SIGNATURE: [[[f64; 20]; 10]; 4] = [

@@ -54,7 +54,8 @@ pub struct SpeedObservation {
     /// the TDC and valve-flow tolerances through their signatures
     pub covariance: Covariance,
     /// variance of each component of A·x per unit |x|²: the signature's own calibration error
-    /// (the runs' spread over how strongly they moved each cylinder)
+    /// (the runs' spread over how strongly they moved each cylinder) and its error on whole
+    /// patterns (validated on engines with every injector off)
     pub signature_noise: Components,
     /// variance of each component from the scatter of the interval's own blocks: new in each
     /// interval
@@ -109,7 +110,12 @@ pub fn observe(orders: &OrderMeans, fuel: f64, speed: f64) -> Option<SpeedObserv
         SPREAD_UPPER_BOUND * 0.5 * (square(pair) + square(pair + 1))
     });
     let measurement = Components::from_fn(|r, _| orders.variance[r] + spread[r]);
-    let signature_noise = spread / mix(table::SIGNATURE_DESIGN[i], table::SIGNATURE_DESIGN[j]);
+    // the signature's error: the single-cylinder runs' statistics, and its error validated on
+    // whole patterns (twenty cylinders off together move the half orders otherwise than the sum
+    // of their signatures: flow engine 4 of the benchmark at rated load, order 4.5's sine part
+    // −0.5e-5 where A·x predicts −6.3e-5)
+    let validated = Components::from_fn(|r, _| mix(table::SIGNATURE_ERROR[i][r], table::SIGNATURE_ERROR[j][r]));
+    let signature_noise = spread / mix(table::SIGNATURE_DESIGN[i], table::SIGNATURE_DESIGN[j]) + validated;
     let shift = Signature::from_fn(|r, k| mix(table::SHIFT_SIGNATURE[i][r][k], table::SHIFT_SIGNATURE[j][r][k]));
     let charge = Signature::from_fn(|r, k| mix(table::CHARGE_SIGNATURE[i][r][k], table::CHARGE_SIGNATURE[j][r][k]));
     let covariance = Covariance::from_diagonal(&measurement)
