@@ -171,6 +171,7 @@ impl CrankOrders {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ring_shaft::RingShaft;
     use crate::synchronous_speed::{Learning, SynchronousSpeed};
     use crate::tooth_spacing::ToothSpacing;
     use std::f64::consts::PI;
@@ -187,39 +188,20 @@ mod tests {
     /// each edge at the last tooth speed, the tooth speed with the spacing the synchronous speed
     /// has learned taken out, at every `every`-th 0.1 ms step; the means over 20..60 s.
     fn read(edge_sd: f64, every: usize) -> OrderMeans {
-        let pitch = 2.0 * PI / TEETH as f64;
-        let mut e: Vec<f64> = (0..TEETH).map(|i| ((i as f64 * 12.9898).sin() * 43758.5453).fract() - 0.5).collect();
-        let mean = e.iter().sum::<f64>() / TEETH as f64;
-        let rms = (e.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / TEETH as f64).sqrt();
-        e.iter_mut().for_each(|x| *x = (*x - mean) / rms * edge_sd);
-        let edge_angle = |j: usize| j as f64 * pitch + e[j % TEETH];
-        let omega = 157.0;
-        let step = 1e-4;
+        let mut shaft = RingShaft::new(edge_sd, 157.0, 1e-4, shape);
         let mut speed = SynchronousSpeed::default();
         let mut spacing = ToothSpacing::default();
         let mut orders = CrankOrders::default();
-        let (mut theta, mut t) = (0.0f64, 0.0);
-        let (mut next, mut last_edge_time, mut tooth_speed, mut last) = (1usize, 0.0, omega, 0usize);
         for n in 0..600_000 {
-            let dtheta = omega * shape(theta) * step;
-            while edge_angle(next) < theta + dtheta {
-                let crossing = t + (edge_angle(next) - theta) / dtheta * step;
-                tooth_speed = pitch / (crossing - last_edge_time);
-                last_edge_time = crossing;
-                last = next;
-                next += 1;
-            }
-            theta += dtheta;
-            t += step;
+            let (clock, tooth_speed) = shaft.advance();
             if n % every != every - 1 {
                 continue;
             }
-            let clock = (last % (2 * TEETH)) as f64 * pitch + (tooth_speed * (t - last_edge_time)).min(pitch);
             if n % 100 == 99 {
                 spacing.update(&speed);
             }
-            orders.sample(t, clock, spacing.tooth_speed(clock, tooth_speed));
-            speed.sample(t, clock, tooth_speed, Learning::Follow);
+            orders.sample(shaft.time, clock, spacing.tooth_speed(clock, tooth_speed));
+            speed.sample(shaft.time, clock, tooth_speed, Learning::Follow);
             if n == 200_000 {
                 orders.take();
             }

@@ -17,6 +17,8 @@ pub mod model;
 pub mod pressure_analysis;
 pub mod pressure_loop;
 pub mod rail_control;
+#[cfg(test)]
+mod ring_shaft;
 pub mod speed_signature_table;
 pub mod speed_stage;
 pub mod synchronous_speed;

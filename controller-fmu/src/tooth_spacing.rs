@@ -95,6 +95,7 @@ impl ToothSpacing {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ring_shaft::RingShaft;
     use std::f64::consts::PI;
 
     /// A ring with known edge errors read at a steady speed with a firing ripple: the learned
@@ -102,34 +103,16 @@ mod tests {
     /// sample 2° past an edge is off by that edge's own error only, not by the spacing behind it.
     #[test]
     fn the_learned_spacing_removes_the_interpolation_error() {
-        let omega = 157.0;
-        let step = 1e-4;
-        // edge errors: a pseudo-random ring of 0.02° rms, closed
-        let mut e: Vec<f64> = (0..TEETH).map(|i| ((i as f64 * 12.9898).sin() * 43758.5453).fract() - 0.5).collect();
-        let mean = e.iter().sum::<f64>() / TEETH as f64;
-        let rms = (e.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / TEETH as f64).sqrt();
-        e.iter_mut().for_each(|x| *x = (*x - mean) / rms * 0.02 * PI / 180.0);
-        let edge_angle = |j: usize| j as f64 * PITCH + e[j % TEETH];
-        // the shaft: a 0.3 % firing ripple (order 10 per revolution) about ω
-        let ripple = |theta: f64| 1.0 + 0.003 * (10.0 * theta).sin();
+        // a pseudo-random ring of 0.02° rms; the shaft: a 0.3 % firing ripple (order 10 per
+        // revolution) about ω
+        let mut shaft = RingShaft::new(0.02 * PI / 180.0, 157.0, 1e-4, |theta: f64| 1.0 + 0.003 * (10.0 * theta).sin());
         let mut speed = SynchronousSpeed::default();
-        let (mut theta, mut t) = (0.0f64, 0.0);
-        let (mut next, mut last_edge_time, mut tooth_speed, mut last) = (1usize, 0.0, omega, 0usize);
         let mut spacing = ToothSpacing::default();
         for _ in 0..400_000 {
-            let dtheta = omega * ripple(theta) * step;
-            while edge_angle(next) < theta + dtheta {
-                let crossing = t + (edge_angle(next) - theta) / dtheta * step;
-                tooth_speed = PITCH / (crossing - last_edge_time);
-                last_edge_time = crossing;
-                last = next;
-                next += 1;
-            }
-            theta += dtheta;
-            t += step;
-            let clock = (last % (2 * TEETH)) as f64 * PITCH + (tooth_speed * (t - last_edge_time)).min(PITCH);
-            speed.sample(t, clock, tooth_speed, crate::synchronous_speed::Learning::Follow);
+            let (clock, tooth_speed) = shaft.advance();
+            speed.sample(shaft.time, clock, tooth_speed, crate::synchronous_speed::Learning::Follow);
         }
+        let e = &shaft.edge_error;
         spacing.update(&speed);
         // the truth less its firing-periodic part
         let truth: Vec<f64> = (0..TEETH).map(|i| (e[i] - e[(i + TEETH - 1) % TEETH]) / PITCH).collect();
