@@ -23,7 +23,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::cycle_speed::CycleSpeed;
-use crate::synchronous_speed::TEETH;
+use crate::synchronous_speed::{bin_of, PITCH};
 
 const CYCLE: f64 = 4.0 * std::f64::consts::PI;
 /// Cycle orders analysed (half orders m/2 per revolution).
@@ -34,14 +34,6 @@ pub const COMPONENTS: usize = 2 * ORDERS.len();
 const BLOCK_ANGLE: f64 = 8.0 * CYCLE;
 /// Fewest blocks for a mean and its noise.
 const MIN_BLOCKS: u32 = 3;
-/// Nominal angle between the ring's edges, rad.
-const PITCH: f64 = CYCLE / (2 * TEETH) as f64;
-
-/// The cycle's tooth (0 .. 2·TEETH) whose speed a sample at ECU angle `crank_angle` reads: that
-/// of the last edge (a clock held at the next edge still reads the tooth before it).
-fn tooth_of(crank_angle: f64) -> usize {
-    (((crank_angle - 1e-9).rem_euclid(CYCLE) / PITCH) as usize).min(2 * TEETH - 1)
-}
 
 /// The mean coefficients over an interval and the variance of each mean.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -105,7 +97,7 @@ impl CrankOrders {
             self.last = None;
             return;
         }
-        let tooth = tooth_of(crank_angle);
+        let tooth = bin_of(crank_angle);
         let new_tooth = match self.last {
             Some((last_angle, last_tooth)) => {
                 let step = (crank_angle - last_angle).rem_euclid(CYCLE);

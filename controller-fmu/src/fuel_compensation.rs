@@ -144,10 +144,18 @@ impl FuelCompensation {
     /// An interval measured before the loop started (`spread` of the ratios in force, the
     /// open-loop ones): the best to go back to if the steps make things worse.
     pub fn measure_unstarted(&mut self, spread: f64) {
-        if spread < self.best_spread * (1.0 - IMPROVEMENT) {
+        self.keep_if_best(spread);
+    }
+
+    /// Whether `spread` improves on the best by `IMPROVEMENT`; if so the ratios in force are the
+    /// new best.
+    fn keep_if_best(&mut self, spread: f64) -> bool {
+        let better = spread < self.best_spread * (1.0 - IMPROVEMENT);
+        if better {
             self.best_spread = spread;
             self.best_ratio = self.ratio;
         }
+        better
     }
 
     /// One compensation step; `spread` is the uniformity measure (lower is better) of the ratios
@@ -161,9 +169,7 @@ impl FuelCompensation {
         active: &[bool; CYLINDERS],
         s: &CompensationSettings,
     ) -> bool {
-        if spread < self.best_spread * (1.0 - IMPROVEMENT) {
-            self.best_spread = spread;
-            self.best_ratio = self.ratio;
+        if self.keep_if_best(spread) {
             self.without_improvement = 0;
         } else {
             self.without_improvement += 1;

@@ -3,9 +3,7 @@
 //! the tooth speed the nominal pitch over the time between the last two edges, the angle clock
 //! running on from the last edge at that speed and held at the next edge's nominal angle.
 
-use crate::synchronous_speed::TEETH;
-
-const PITCH: f64 = 2.0 * std::f64::consts::PI / TEETH as f64;
+use crate::synchronous_speed::{PITCH, TEETH};
 
 pub struct RingShaft<F: Fn(f64) -> f64> {
     /// each edge's position error, rad

@@ -16,6 +16,8 @@ use crate::cycle_speed::CycleSpeed;
 const CYCLE: f64 = 4.0 * std::f64::consts::PI;
 /// Teeth of the speed ring the ECU is configured for (3° pitch).
 pub const TEETH: usize = 120;
+/// Nominal angle between the ring's edges, rad.
+pub const PITCH: f64 = 2.0 * std::f64::consts::PI / TEETH as f64;
 /// Bins of the cycle: one per tooth, two revolutions per cycle (bin i + TEETH is tooth i again).
 const BINS: usize = 2 * TEETH;
 
@@ -74,8 +76,9 @@ const OSCILLATING_MEAN: f64 = 0.5;
 /// cylinders' IMEP spread 5–23 %.
 const QUIET_CYCLES: u32 = 25;
 
-/// The bin of the tooth whose speed a sample at ECU angle `crank_angle` reads.
-fn bin_of(crank_angle: f64) -> usize {
+/// The bin of the tooth whose speed a sample at ECU angle `crank_angle` reads: the cycle's tooth
+/// (0 .. 2·TEETH) of the last edge.
+pub fn bin_of(crank_angle: f64) -> usize {
     let angle = (crank_angle - HELD_MARGIN).rem_euclid(CYCLE);
     ((angle / CYCLE * BINS as f64) as usize).min(BINS - 1)
 }

@@ -22,10 +22,8 @@ use serde::{Deserialize, Serialize};
 
 use signals::cylinders::CYLINDERS;
 
-use crate::synchronous_speed::{SynchronousSpeed, TEETH};
+use crate::synchronous_speed::{bin_of, SynchronousSpeed, PITCH, TEETH};
 
-/// Nominal angle between edges, rad.
-const PITCH: f64 = 2.0 * std::f64::consts::PI / TEETH as f64;
 /// Teeth per firing interval (720°/20 = 36°: 12).
 const FIRING_TEETH: usize = 2 * TEETH / CYLINDERS;
 
@@ -82,9 +80,7 @@ impl ToothSpacing {
     /// taken out: the tooth period spans P(1 + δᵢ), so the speed reads 1/(1 + δᵢ) of the shaft's.
     #[inline]
     pub fn tooth_speed(&self, crank_angle: f64, tooth_speed: f64) -> f64 {
-        // the tooth of the last edge; a clock held at the next edge still reads the tooth before
-        let tooth = (((crank_angle - 1e-9) / PITCH).floor().max(0.0) as usize) % TEETH;
-        tooth_speed * (1.0 + self.spacing_error[tooth])
+        tooth_speed * (1.0 + self.spacing_error[bin_of(crank_angle) % TEETH])
     }
 
     pub fn is_consistent(&self) -> bool {
