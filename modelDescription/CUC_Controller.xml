@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{c35be094-3ba9-5a18-40cf-876c46934ee3}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{dc47350c-71de-8925-5cf4-2e410a349782}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -1375,6 +1375,9 @@
     </ScalarVariable>
     <ScalarVariable name="pressure_imep_estimate[20]" valueReference="438" description="Strategy 2&apos;s IMEP of cylinder B10 over its last interval, from the pressure trace with its TDC and gain corrected" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_significance" valueReference="439" description="How far the crank speed&apos;s half orders stood from a balanced engine&apos;s over the last analysis interval, against the noise of a balanced engine built to the tolerances: the whitened squared deviation per component (about 1 on such an engine)" causality="local" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -26,7 +26,7 @@ use crate::injection_map::{map_point, pulse_spectrum, rail_setpoint, MapSettings
 use crate::misfire::MisfireDetection;
 use crate::pressure_loop::{PressureLoop, PressureSettings};
 use crate::rail_control::RailControl;
-use crate::speed_stage::{observe, speed_cv, work_from_speed, SpeedObservation};
+use crate::speed_stage::{observe, significance, speed_cv, work_from_speed, SpeedObservation, SIGNIFICANT};
 use crate::synchronous_speed::{Learning, SynchronousSpeed};
 use crate::table::{interpolate, interpolate_column};
 use crate::tooth_spacing::ToothSpacing;
@@ -43,6 +43,8 @@ pub struct ControllerModel {
     /// the last interval's half orders
     latest_orders: Option<OrderMeans>,
     speed_cv: f64,
+    /// the last interval's `speed_stage::significance`
+    speed_significance: f64,
     /// thermocouples found implausible against the speed stage (latched, weighted down)
     implausible: [bool; CYLINDERS],
     /// strategy 1's open-loop pattern over its steps
@@ -83,6 +85,7 @@ impl Default for ControllerModel {
             orders_due: f64::NAN,
             latest_orders: None,
             speed_cv: 0.0,
+            speed_significance: 0.0,
             implausible: [false; CYLINDERS],
             balance: BalanceObserver::default(),
             governor_speed: SynchronousSpeed::default(),
@@ -347,6 +350,8 @@ impl ControllerModel {
         if analysed {
             let seen = observation.as_ref().and_then(work_from_speed);
             self.speed_cv = seen.as_ref().map_or(0.0, speed_cv);
+            self.speed_significance = observation.as_ref().and_then(significance).unwrap_or(0.0);
+            v.set_real(p.speed_significance, self.speed_significance);
             let seen: [f64; CYLINDERS] = seen.map_or([0.0; CYLINDERS], |x| std::array::from_fn(|k| x[k]));
             v.reals_mut(p.speed_work_estimate).copy_from_slice(&seen);
             if let Some(orders) = &self.latest_orders {
@@ -355,8 +360,12 @@ impl ControllerModel {
                 v.reals_mut(p.speed_order_error).copy_from_slice(&errors);
             }
         }
-        // the speed index gates the start; without the speed stage the temperatures alone do
-        self.compensation_started |= monitoring && valid && (!speed_stage || self.speed_cv > v.real(q.speed_cv_band));
+        // the speed index gates the start where the half orders stand out of a balanced engine's
+        // noise: the TDC tolerance alone gives `speed_cv` 0.003–0.007 at 25 % load (TDC engine 2
+        // of the benchmark read 0.0044 and started, 0.08 % → 0.19 %); without the speed stage the
+        // temperatures alone do
+        let speed_beyond_band = self.speed_cv > v.real(q.speed_cv_band) && self.speed_significance > SIGNIFICANT;
+        self.compensation_started |= monitoring && valid && (!speed_stage || speed_beyond_band);
 
         let ratio = match strategy {
             1 => {
@@ -415,7 +424,8 @@ impl ControllerModel {
             }
             2 => {
                 let s = PressureSettings::from_values(v, p);
-                let report = self.pressure_loop.update(time, valid && steady, &active, fuel, &s);
+                let report =
+                    self.pressure_loop.update(time, valid && steady, self.governor_speed.quieting(), &active, fuel, &s);
                 if let Some(r) = report.filter(|_| log.wants(Status::Ok, "logEvents")) {
                     log.info(
                         "logEvents",

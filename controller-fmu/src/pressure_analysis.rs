@@ -25,6 +25,9 @@ const CYCLE: f64 = 4.0 * PI;
 /// Width of a bin of the mean trace, rad: finer than the 0.9° of a 1e-4 s step at rated.
 pub const BIN: f64 = PI / 180.0;
 pub const BINS: usize = 720;
+/// The most neighbouring filled bins one sample position spreads over in an interval: 4°, ten
+/// times the drift at 1 ms and rated speed over a 4 s interval.
+const POSITION_BINS: usize = 4;
 
 /// Cylinder `k`'s angle from its nominal firing TDC, in [−2π, 2π) (−π: BDC before compression).
 pub fn firing_angle(crank_angle: f64, k: usize) -> f64 {
@@ -121,6 +124,43 @@ impl TraceAccumulator {
                 Point { angle: self.sum_angle[i] / n, pressure: self.sum_pressure[i] / n, weight: n }
             })
             .collect()
+    }
+
+    /// Cylinder `k`'s mean trace with each sample position as one point. At a fixed step the
+    /// samples fall at the same angles every cycle, drifting slowly (about 0.4° a second at 1 ms
+    /// and rated speed), so a position's samples split between neighbouring bins, one of them
+    /// filled by a few cycles only. The trapezoidal rule weights a point by the volume between
+    /// its neighbours, not by its samples: a bin of two cycles read one cycle of a governor's
+    /// kick (+21 % IMEP, TDC engine 8 of the benchmark at 25 % load) as 4.7 % of its cylinder's
+    /// IMEP. A run of at most `POSITION_BINS` filled bins between empty ones is one position:
+    /// one point, its samples' mean. Finer sampling fills every bin and keeps them all.
+    pub fn by_position(&self, k: usize) -> Vec<Point> {
+        if self.count.len() != CYLINDERS * BINS || k >= CYLINDERS {
+            return Vec::new();
+        }
+        let bins = k * BINS..(k + 1) * BINS;
+        let (count, angle, pressure) =
+            (&self.count[bins.clone()], &self.sum_angle[bins.clone()], &self.sum_pressure[bins]);
+        let point = |run: std::ops::Range<usize>| {
+            let n: f64 = run.clone().map(|i| count[i] as f64).sum();
+            let sum = |v: &[f64]| run.clone().map(|i| v[i]).sum::<f64>() / n;
+            Point { angle: sum(angle), pressure: sum(pressure), weight: n }
+        };
+        let mut points = Vec::new();
+        let mut i = 0;
+        while i < BINS {
+            let start = i;
+            while i < BINS && count[i] > 0 {
+                i += 1;
+            }
+            if i - start > POSITION_BINS {
+                points.extend((start..i).map(|b| point(b..b + 1)));
+            } else if i > start {
+                points.push(point(start..i));
+            }
+            i += 1;
+        }
+        points
     }
 
     /// Mean raw reading and mean boost pressure near BDC before compression (None without samples).
@@ -505,6 +545,43 @@ pub(crate) mod tests {
             assert!((h.rise(&SETTINGS) / f0.rise(&SETTINGS) - 1.03).abs() < 1e-3);
             assert!(h.condition < f0.condition / 10.0, "{} vs {}", h.condition, f0.condition);
         }
+    }
+
+    /// At a fixed step the sample positions drift across the bins' edges, and the last cycles
+    /// fill new bins alone. One cycle 20 % stronger among fifty moves the mean IMEP by 0.4 %:
+    /// read over the positions it moves it by that share (0.37 %); over the bins it moved it by
+    /// 9.8 %. At 0.9° every bin is filled and stays a point of its own.
+    #[test]
+    fn each_cycle_counts_alike_in_the_imep_of_drifting_samples() {
+        let cycle = rated();
+        let offset = firing_position(0) as f64 * CYCLE / CYLINDERS as f64;
+        let read = |outlier: f64| {
+            let mut acc = TraceAccumulator::default();
+            for c in 0..50 {
+                let scale = if c == 49 { outlier } else { 1.0 };
+                // 0.6° of drift over the interval: the last two cycles cross into the next bins
+                for j in 0..80 {
+                    let phi = 0.43 * DEG + c as f64 * 0.012 * DEG + j as f64 * 9.0 * DEG - 2.0 * PI;
+                    let crank = (phi + offset + 2.0 * PI).rem_euclid(CYCLE);
+                    acc.sample_one(0, crank, scale * cycle.at(phi), BOOST, 10.0 * DEG);
+                }
+            }
+            acc
+        };
+        let (even, uneven) = (read(1.0), read(1.2));
+        let moved = |points: fn(&TraceAccumulator, usize) -> Vec<Point>| {
+            imep(&points(&uneven, 0), 0.0, &GEOMETRY).expect("imep")
+                / imep(&points(&even, 0), 0.0, &GEOMETRY).expect("imep")
+                - 1.0
+        };
+        let (by_position, by_bin) = (moved(TraceAccumulator::by_position), moved(TraceAccumulator::trace));
+        println!("one cycle 20 % strong moves the IMEP by {by_position:.5} over positions, {by_bin:.5} over bins");
+        assert_eq!(even.by_position(0).len(), 80);
+        // within a tenth of its share: the stronger cycle's samples lie 0.6° later than the
+        // position's mean angle
+        assert!((by_position - 0.2 / 50.0).abs() < 0.1 * 0.2 / 50.0, "{by_position}");
+        let fine = accumulate(&cycle, 0.0, 0.0, 0.0, 0.9 * DEG, 0.37 * DEG, 2);
+        assert_eq!(fine.by_position(0), fine.trace(0));
     }
 
     #[test]

@@ -62,6 +62,9 @@ const CALIBRATION_MEMORY: u32 = 8;
 const GAIN_BAND: f64 = 0.2;
 /// A CV of the IMEP readings this many times the start band starts the loop in one interval.
 const CLEAR_OF_BAND: f64 = 4.0;
+/// Intervals for which bursts of the governor's limit cycle hold the loop's analysis: a burst
+/// after the cut-outs lasted 8.6 s (TDC engine 6 of the benchmark at 25 % load).
+const BURST_HOLD: f64 = 3.0;
 /// Cut-outs tried per cylinder before its calibration is given up.
 const CUT_TRIES: u32 = 3;
 /// After a cut-out, the time the governor's speed still holds: the restored cylinder's first
@@ -184,6 +187,9 @@ pub struct PressureLoop {
     started: bool,
     /// the CV of the IMEP readings of the interval before, while not started
     previous_cv: f64,
+    /// since when bursts of the governor's limit cycle hold the analysis (NaN: not held since the
+    /// last analysed interval)
+    held_since: f64,
     /// cut-out calibration: the cylinder cut now, its BDC crossings since, its motored trace
     cut: Option<usize>,
     cut_cycles: u32,
@@ -226,6 +232,7 @@ impl Default for PressureLoop {
             frozen: false,
             started: false,
             previous_cv: 0.0,
+            held_since: f64::NAN,
             cut: None,
             cut_cycles: 0,
             cut_crossings: 0,
@@ -405,11 +412,13 @@ impl PressureLoop {
 
     /// The base task's part: shields inactive cylinders and, every interval while `running`,
     /// analyses the traces and steps ratios and trims. Returns a report when it stepped.
-    /// `fuel`: the governor's fuel demand per cylinder and cycle, kg.
+    /// `fuel`: the governor's fuel demand per cylinder and cycle, kg; `bursting`: the governor's
+    /// speed has just seen a cycle of its limit cycle (`SynchronousSpeed::quieting`).
     pub fn update(
         &mut self,
         time: f64,
         running: bool,
+        bursting: bool,
         active: &[bool; CYLINDERS],
         fuel: f64,
         s: &PressureSettings,
@@ -439,6 +448,22 @@ impl PressureLoop {
             }
             return None;
         }
+        if bursting && self.held_since.is_nan() {
+            self.held_since = time;
+        }
+        if bursting && time < self.held_since + BURST_HOLD * s.compensation.interval {
+            // an interval with a burst of the governor's limit cycle in it reads the fuel the
+            // governor modulates within the cycle as the cylinders' spread: TDC engine 6 of the
+            // benchmark at 25 % load read 0.49 and 1.52 % in the first intervals after the
+            // cut-outs (0.72 and 0.95 % true over them; 0.09 % open loop at the end), started on
+            // them and ended at 0.15 %. The interval begins afresh, for a while: where the
+            // governor's speed reads bursts throughout (coking engine 2 at rated load), held for
+            // good the loop never stepped (2.94 % against 0.12 % with it)
+            self.next_step = f64::NAN;
+            self.trace.clear();
+            self.collecting = false;
+            return None;
+        }
         if self.next_step.is_nan() {
             // the first interval after the cut-outs waits one interval: the last restored
             // cylinder and the governor settle (an interval begun at once read 1.1 % CV of IMEP
@@ -456,6 +481,7 @@ impl PressureLoop {
             return None;
         }
         self.next_step = time + s.compensation.interval;
+        self.held_since = f64::NAN;
         let report = self.step(active, s);
         if report.is_some_and(|r| !r.within_start_band) {
             self.relearn_until = self.next_step;
@@ -537,14 +563,19 @@ impl PressureLoop {
         let shift: [f64; CYLINDERS] =
             std::array::from_fn(|k| if calibrated[k] { s.tdc_correction * (self.shift[k] - common) } else { 0.0 });
         let gain: [f64; CYLINDERS] = std::array::from_fn(|k| 1.0 + s.gain_correction * (self.gain[k] - 1.0));
+        // integrals and crossings over sample positions, each cycle weighted alike
+        let positions: Vec<Vec<crate::pressure_analysis::Point>> =
+            (0..CYLINDERS).map(|k| self.trace.by_position(k)).collect();
         let imeps: [Option<f64>; CYLINDERS] =
-            std::array::from_fn(|k| if active[k] { imep(&traces[k], shift[k], g).map(|w| w / gain[k]) } else { None });
+            std::array::from_fn(
+                |k| if active[k] { imep(&positions[k], shift[k], g).map(|w| w / gain[k]) } else { None },
+            );
         let phasing: [Option<f64>; CYLINDERS] = std::array::from_fn(|k| {
             let fit = fits[k]?;
             // pegged: the reading at BDC is (1 + g)·boost + o
             let (p, boost) = self.trace.peg(k)?;
             let offset = p - gain[k] * boost;
-            calibrated[k].then(|| ca50(&traces[k], &fit, offset, shift[k], &s.analysis)).flatten()
+            calibrated[k].then(|| ca50(&positions[k], &fit, offset, shift[k], &s.analysis)).flatten()
         });
         let counted: [bool; CYLINDERS] = std::array::from_fn(|k| imeps[k].is_some());
         if counted.iter().filter(|&&c| c).count() < 2 {
@@ -663,6 +694,48 @@ mod tests {
         }
     }
 
+    /// The `i`th 9° sample (1 ms at 1500 r/min) of the same cycle in every cylinder, read through
+    /// `gain` and with the pistons `shift` late.
+    fn sample(
+        l: &mut PressureLoop,
+        cycle: &Cycle,
+        gain: &[f64; CYLINDERS],
+        shift: &[f64; CYLINDERS],
+        i: usize,
+        s: &PressureSettings,
+    ) {
+        let crank = (0.41 * DEG + i as f64 * 9.0 * DEG).rem_euclid(CYCLE);
+        let p: [f64; CYLINDERS] =
+            std::array::from_fn(|k| (1.0 + gain[k]) * cycle.at(firing_angle(crank, k) - shift[k]) + 0.1e5 * k as f64);
+        l.sample(crank, &p, 4.5e5, s.peg_window);
+    }
+
+    /// An interval with a burst of the governor's limit cycle in it is not analysed: the next
+    /// begins once the burst is over (here at 0.3 s, so the first report comes at 0.62 s, not
+    /// at 0.32 s). Bursts without end hold it for `BURST_HOLD` intervals only (to 0.96 s).
+    #[test]
+    fn a_burst_of_the_governor_starts_the_interval_afresh() {
+        let cycle = Cycle::new(4.5e5, 6.0e3, -8.0 * DEG, 45.0 * DEG);
+        let s = settings();
+        let reports = |bursting: &dyn Fn(f64) -> bool| {
+            let mut l = PressureLoop::default();
+            let mut reported = Vec::new();
+            for i in 0..1400 {
+                let time = i as f64 * 1e-3;
+                sample(&mut l, &cycle, &[0.0; CYLINDERS], &[0.0; CYLINDERS], i, &s);
+                if l.update(time, true, bursting(time), &[true; CYLINDERS], 5e-4, &s).is_some() {
+                    reported.push(time);
+                }
+            }
+            reported
+        };
+        let once = reports(&|t| (0.2..0.3).contains(&t));
+        assert!(once.len() == 3 && (once[0] - 0.62).abs() < 1.5e-3, "{once:?}");
+        let always = reports(&|_| true);
+        let held = BURST_HOLD * s.compensation.interval;
+        assert!(always.len() == 1 && (always[0] - held - s.compensation.interval).abs() < 1.5e-3, "{always:?}");
+    }
+
     /// Runs the loop on 9° samples (1 ms at 1500 r/min) of the same cycle in every cylinder,
     /// read through `gain` and with the pistons `shift` late, for `seconds`.
     fn run(
@@ -676,12 +749,8 @@ mod tests {
         let mut reports = Vec::new();
         let samples = (seconds / 1e-3) as usize;
         for i in 0..samples {
-            let crank = (0.41 * DEG + i as f64 * 9.0 * DEG).rem_euclid(CYCLE);
-            let p: [f64; CYLINDERS] = std::array::from_fn(|k| {
-                (1.0 + gain[k]) * cycle.at(firing_angle(crank, k) - shift[k]) + 0.1e5 * k as f64
-            });
-            l.sample(crank, &p, 4.5e5, s.peg_window);
-            reports.extend(l.update(i as f64 * 1e-3, true, &[true; CYLINDERS], 5e-4, &s));
+            sample(l, cycle, gain, shift, i, &s);
+            reports.extend(l.update(i as f64 * 1e-3, true, false, &[true; CYLINDERS], 5e-4, &s));
             assert!(l.cut.is_none() || s.cut_cycles > 0);
         }
         reports
@@ -735,7 +804,7 @@ mod tests {
                 assert!(command.iter().filter(|&&r| r == 0.0).count() <= 1, "one cylinder at a time");
             }
             l.sample(crank, &p, 4.5e5, s.peg_window);
-            l.update(i as f64 * 1e-3, true, &[true; CYLINDERS], FUEL, s);
+            l.update(i as f64 * 1e-3, true, false, &[true; CYLINDERS], FUEL, s);
         }
         assert!(cut_seen.iter().all(|&c| c), "{cut_seen:?}");
         assert!(l.cut_out_done(&[true; CYLINDERS]));
@@ -828,7 +897,7 @@ mod tests {
                 }
             });
             l.sample(crank, &p, 4.5e5, s.peg_window);
-            if let Some(r) = l.update(i as f64 * 1e-3, true, &[true; CYLINDERS], 5e-4, &s) {
+            if let Some(r) = l.update(i as f64 * 1e-3, true, false, &[true; CYLINDERS], 5e-4, &s) {
                 if r.backed_off {
                     frozen_at = Some(i);
                     break;
@@ -840,7 +909,7 @@ mod tests {
         // the best measure was the first interval's, with ratio 1 everywhere
         assert!(l.ratio.iter().all(|&r| (r - 1.0).abs() < 1e-12), "{:?}", l.ratio);
         assert!(l.trim.iter().all(|&t| t.abs() < 1e-12));
-        assert!(l.update(100.0, true, &[true; CYLINDERS], 5e-4, &s).is_none());
+        assert!(l.update(100.0, true, false, &[true; CYLINDERS], 5e-4, &s).is_none());
     }
 
     /// Every cylinder the same cycle but `hot`, which burns `excess` more heat.
@@ -859,7 +928,7 @@ mod tests {
             let p: [f64; CYLINDERS] =
                 std::array::from_fn(|k| if k == hot { &plant } else { &cycle }.at(firing_angle(crank, k)));
             l.sample(crank, &p, 4.5e5, s.peg_window);
-            reports.extend(l.update(i as f64 * 1e-3, true, &[true; CYLINDERS], 5e-4, s));
+            reports.extend(l.update(i as f64 * 1e-3, true, false, &[true; CYLINDERS], 5e-4, s));
         }
         reports
     }
@@ -895,7 +964,7 @@ mod tests {
         l.trim[0] = 0.02;
         let mut active = [true; CYLINDERS];
         active[4] = false;
-        assert!(l.update(0.0, false, &active, 5e-4, &settings()).is_none());
+        assert!(l.update(0.0, false, false, &active, 5e-4, &settings()).is_none());
         assert_eq!(l.ratio[4], 0.0);
         assert_eq!(l.trim[4], 0.0);
         assert!((l.ratio.iter().sum::<f64>() - 19.0).abs() < 1e-9);

@@ -141,6 +141,17 @@ pub fn work_from_speed(obs: &SpeedObservation) -> Option<Work> {
     Some(centred.transpose() * solved * prior)
 }
 
+/// `significance` beyond which a balanced engine built to the tolerances reads in one interval
+/// of a thousand: χ²(10)'s 99.9 % point over its 10 degrees of freedom.
+pub const SIGNIFICANT: f64 = 29.588 / COMPONENTS as f64;
+
+/// How far the interval's half orders stand from the balanced engine's against the noise of a
+/// balanced engine built to the tolerances: dᵀN⁻¹d per component, χ²(10)/10 on such an engine.
+pub fn significance(obs: &SpeedObservation) -> Option<f64> {
+    let solved = obs.covariance.cholesky()?.solve(&obs.deviation);
+    Some(obs.deviation.dot(&solved) / COMPONENTS as f64)
+}
+
 /// `speed_cv`: the RMS of a work pattern (relative to the mean work).
 pub fn speed_cv(work: &Work) -> f64 {
     (work.norm_squared() / CYLINDERS as f64).sqrt()
@@ -160,6 +171,38 @@ mod tests {
             variance: [1e-14; COMPONENTS],
             blocks: 10,
         }
+    }
+
+    /// Half orders that scatter about the balanced engine's as the noise model says read
+    /// `significance` about 1 and beyond `SIGNIFICANT` in about one interval of a thousand; a
+    /// 3 % pattern of injector flow errors at the lowest calibrated load reads far beyond it.
+    #[test]
+    fn noise_reads_as_noise_and_a_flow_pattern_stands_out() {
+        use chd622v20_engine::cyclic_variation::MarsagliaPolar;
+        let fuel = table::FUEL[0];
+        let speed = table::CALIBRATION_SPEED;
+        let balanced = observe(&orders_for(&Work::zeros(), fuel), fuel, speed).expect("observation");
+        let root = balanced.covariance.cholesky().expect("positive definite").l();
+        let mut normal = MarsagliaPolar::new(7);
+        let draws = 4000;
+        let (mut sum, mut beyond) = (0.0, 0);
+        for _ in 0..draws {
+            let z = Components::from_fn(|_, _| normal.standard_normal());
+            let noisy = SpeedObservation { deviation: root * z, ..balanced.clone() };
+            let s = significance(&noisy).expect("solve");
+            sum += s;
+            beyond += usize::from(s > SIGNIFICANT);
+        }
+        // χ²(10)/10 has mean 1 and standard deviation 0.45: the mean of 4000 within 0.03 (4 σ);
+        // 4 beyond expected, 12 or more has a chance of 5e-4 (Poisson)
+        let mean = sum / draws as f64;
+        assert!((mean - 1.0).abs() < 0.03, "mean significance {mean}");
+        assert!(beyond < 12, "{beyond} of {draws} beyond {SIGNIFICANT}");
+        let x = Work::from_fn(|_, _| 0.03 * normal.standard_normal());
+        let x = crate::work_estimate::centring() * x;
+        let flow = significance(&observe(&orders_for(&x, fuel), fuel, speed).expect("observation")).expect("solve");
+        println!("noise: mean {mean:.3}, {beyond} of {draws} beyond; a 3 % pattern: {flow:.1}");
+        assert!(flow > 3.0 * SIGNIFICANT, "a 3 % pattern reads {flow}");
     }
 
     /// At the lowest calibrated load the balanced engine reads 0; one cylinder 3 % strong reads

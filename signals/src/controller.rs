@@ -86,6 +86,12 @@ pub const PRESSURE_IMEP_ESTIMATE: Signal = Signal::real(
     "Strategy 2's IMEP of cylinder {cyl} over its last interval, from the pressure trace with its TDC and gain corrected",
 )
 .per_cylinder();
+pub const SPEED_SIGNIFICANCE: Signal = Signal::real(
+    "speed_significance",
+    ONE,
+    0.0,
+    "How far the crank speed's half orders stood from a balanced engine's over the last analysis interval, against the noise of a balanced engine built to the tolerances: the whitened squared deviation per component (about 1 on such an engine)",
+);
 pub const FUEL_DEMAND: Signal = Signal::real(
     "fuel_demand",
     KILOGRAM,
@@ -174,6 +180,7 @@ pub struct ControllerPorts {
     pub pressure_gain_estimate: Port,
     pub pressure_tdc_estimate: Port,
     pub pressure_imep_estimate: Port,
+    pub speed_significance: Port,
 }
 
 pub const MODEL_INFO: ModelInfo = ModelInfo {
@@ -246,6 +253,7 @@ fn build() -> (Interface, ControllerPorts) {
         pressure_gain_estimate: b.add(PRESSURE_GAIN_ESTIMATE, Causality::Local),
         pressure_tdc_estimate: b.add(PRESSURE_TDC_ESTIMATE, Causality::Local),
         pressure_imep_estimate: b.add(PRESSURE_IMEP_ESTIMATE, Causality::Local),
+        speed_significance: b.add(SPEED_SIGNIFICANCE, Causality::Local),
     };
     (b.build(), ports)
 }
