@@ -361,7 +361,7 @@ impl ControllerModel {
             }
         }
         // the speed index gates the start where the half orders stand out of a balanced engine's
-        // noise: the TDC tolerance alone gives `speed_cv` 0.003–0.007 at 25 % load (TDC engine 2
+        // noise: TDC offsets of σ 0.3° alone give `speed_cv` 0.003–0.007 at 25 % load (TDC engine 2
         // of the benchmark read 0.0044 and started, 0.08 % → 0.19 %); without the speed stage the
         // temperatures alone do
         let speed_beyond_band = self.speed_cv > v.real(q.speed_cv_band) && self.speed_significance > SIGNIFICANT;

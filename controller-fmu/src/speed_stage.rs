@@ -194,7 +194,7 @@ mod tests {
             beyond += usize::from(s > SIGNIFICANT);
         }
         // χ²(10)/10 has mean 1 and standard deviation 0.45: the mean of 4000 within 0.03 (4 σ);
-        // 4 beyond expected, 12 or more has a chance of 5e-4 (Poisson)
+        // 4 beyond expected, 12 or more has a chance of 1e-3 (Poisson)
         let mean = sum / draws as f64;
         assert!((mean - 1.0).abs() < 0.03, "mean significance {mean}");
         assert!(beyond < 12, "{beyond} of {draws} beyond {SIGNIFICANT}");
