@@ -23,7 +23,7 @@ use crate::charge_pattern_table;
 use crate::exhaust_analysis::coefficient_of_variation;
 use crate::fuel_compensation::{equalize, CompensationSettings};
 use crate::pressure_analysis::{
-    ca50, firing_angle, fit_polytrope, fit_polytrope_on, imep, AnalysisSettings, Polytrope, TraceAccumulator,
+    ca50, firing_angle, fit_polytrope, fit_polytrope_on, imep, AnalysisSettings, Point, Polytrope, TraceAccumulator,
 };
 use crate::table::interpolate_column;
 
@@ -501,7 +501,7 @@ impl PressureLoop {
     /// fits give.
     fn fits(
         &self,
-        traces: &[Vec<crate::pressure_analysis::Point>],
+        traces: &[Vec<Point>],
         active: &[bool; CYLINDERS],
         s: &PressureSettings,
     ) -> ([Option<Polytrope>; CYLINDERS], [Option<f64>; CYLINDERS]) {
@@ -532,7 +532,7 @@ impl PressureLoop {
 
     fn step(&mut self, active: &[bool; CYLINDERS], s: &PressureSettings) -> Option<PressureReport> {
         let g = &s.analysis.geometry;
-        let traces: Vec<Vec<crate::pressure_analysis::Point>> = (0..CYLINDERS).map(|k| self.trace.trace(k)).collect();
+        let traces: Vec<Vec<Point>> = (0..CYLINDERS).map(|k| self.trace.trace(k)).collect();
         let from_cut_outs = s.cut_cycles > 0;
         let (fits, gains) = if from_cut_outs {
             // calibrated on the motored cycles: this interval's compression stroke gives only
@@ -564,8 +564,7 @@ impl PressureLoop {
             std::array::from_fn(|k| if calibrated[k] { s.tdc_correction * (self.shift[k] - common) } else { 0.0 });
         let gain: [f64; CYLINDERS] = std::array::from_fn(|k| 1.0 + s.gain_correction * (self.gain[k] - 1.0));
         // integrals and crossings over sample positions, each cycle weighted alike
-        let positions: Vec<Vec<crate::pressure_analysis::Point>> =
-            (0..CYLINDERS).map(|k| self.trace.by_position(k)).collect();
+        let positions: Vec<Vec<Point>> = (0..CYLINDERS).map(|k| self.trace.by_position(k)).collect();
         let imeps: [Option<f64>; CYLINDERS] =
             std::array::from_fn(
                 |k| if active[k] { imep(&positions[k], shift[k], g).map(|w| w / gain[k]) } else { None },
