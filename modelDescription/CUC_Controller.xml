@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{dc47350c-71de-8925-5cf4-2e410a349782}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{4b39a4eb-1baa-d0f0-0100-3a8fdcf8b403}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -1378,6 +1378,9 @@
     </ScalarVariable>
     <ScalarVariable name="speed_significance" valueReference="439" description="How far the crank speed&apos;s half orders stood from a balanced engine&apos;s over the last analysis interval, against the noise of a balanced engine built to the tolerances: the whitened squared deviation per component (about 1 on such an engine)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_phasing_band" valueReference="440" description="Standard deviation of the CA50 readings at or below which the pressure loop&apos;s injection-timing trims wait for the IMEP readings to start the loop: the readings of uniform engines (0.04-0.14 deg, the type&apos;s own spread) against those of TDC errors (0.23-0.44 deg at 0.3 deg tolerance); two intervals in a row above it move the trims alone, the fuel ratios waiting for pressure_start_band (0: the trims always wait)" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="0.0" max="0.17453292519943295" start="0.003490658503988659"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -439,6 +439,8 @@ impl ControllerModel {
                                 "; counter ran out, best ratios and trims held"
                             } else if r.within_start_band {
                                 "; within the start band, nothing moved"
+                            } else if r.trims_only {
+                                "; CA50 beyond its band: trims only"
                             } else {
                                 ""
                             }

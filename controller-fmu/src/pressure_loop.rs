@@ -81,6 +81,9 @@ pub struct PressureSettings {
     pub dead_band: f64,
     /// CV of the IMEP readings at or below which the loop has not started
     pub start_band: f64,
+    /// standard deviation of the CA50 readings at or below which the trims wait for the IMEP
+    /// readings' start, rad (0: they always wait)
+    pub phasing_band: f64,
     pub analysis: AnalysisSettings,
     /// half width about BDC of the pegging window, rad
     pub peg_window: f64,
@@ -118,6 +121,7 @@ impl PressureSettings {
             },
             dead_band: v.real(q.pressure_dead_band),
             start_band: v.real(q.pressure_start_band),
+            phasing_band: v.real(p.pressure_phasing_band),
             analysis: AnalysisSettings {
                 geometry: Geometry {
                     bore: v.real(p.bore),
@@ -158,6 +162,9 @@ pub struct PressureReport {
     pub backed_off: bool,
     /// the readings were within the start band: nothing moved
     pub within_start_band: bool,
+    /// the IMEP readings were within the start band, the CA50 readings beyond theirs: the trims
+    /// moved, the fuel ratios not
+    pub trims_only: bool,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -187,6 +194,10 @@ pub struct PressureLoop {
     started: bool,
     /// the CV of the IMEP readings of the interval before, while not started
     previous_cv: f64,
+    /// the CA50 readings left their band (`step`): the trims step from then on
+    phasing_started: bool,
+    /// the standard deviation of the CA50 readings of the interval before, rad
+    previous_ca50_spread: f64,
     /// since when bursts of the governor's limit cycle hold the analysis (NaN: not held since the
     /// last analysed interval)
     held_since: f64,
@@ -232,6 +243,8 @@ impl Default for PressureLoop {
             frozen: false,
             started: false,
             previous_cv: 0.0,
+            phasing_started: false,
+            previous_ca50_spread: 0.0,
             held_since: f64::NAN,
             cut: None,
             cut_cycles: 0,
@@ -601,8 +614,15 @@ impl PressureLoop {
             fits.iter().flatten().map(|f| f.condition).fold(0.0, f64::max)
         };
         let fitted = fits.iter().flatten().count();
-        let mut report =
-            PressureReport { cv, ca50_spread, fitted, condition, backed_off: false, within_start_band: false };
+        let mut report = PressureReport {
+            cv,
+            ca50_spread,
+            fitted,
+            condition,
+            backed_off: false,
+            within_start_band: false,
+            trims_only: false,
+        };
         // a uniform engine reads its own calibration's errors: steps on them would make it worse.
         // Near the band, two intervals in a row: the first after the cut-outs can still carry
         // the last restored cylinder's settling (0.73 % against 0.30 % true on thermocouple
@@ -610,10 +630,18 @@ impl PressureLoop {
         self.started |=
             s.start_band <= 0.0 || cv > CLEAR_OF_BAND * s.start_band || cv.min(self.previous_cv) > s.start_band;
         self.previous_cv = cv;
-        if !self.started {
+        // the CA50 readings tell a phasing spread apart where the IMEP readings cannot: on the
+        // tuning seed's uniform engines they read 0.04-0.14° (their type's spread, rising with
+        // load), on its TDC engines (σ 0.3°) 0.23-0.44°, steady from interval to interval, while
+        // the IMEP readings of both are 0.1-0.3 % (the TDC engines' true spread, 0.2 % at rated,
+        // is the phasing's)
+        self.phasing_started |= s.phasing_band > 0.0 && ca50_spread.min(self.previous_ca50_spread) > s.phasing_band;
+        self.previous_ca50_spread = ca50_spread;
+        if !self.started && !self.phasing_started {
             report.within_start_band = true;
             return Some(report);
         }
+        report.trims_only = !self.started;
 
         // the measure judges the ratios and trims in force over the interval just analysed
         let measure = cv + 0.01 * ca50_spread / s.phasing_scale.max(1e-12);
@@ -646,7 +674,9 @@ impl PressureLoop {
                 0.0
             }
         });
-        equalize(&mut self.ratio, &error, &counted, active, &s.compensation);
+        if self.started {
+            equalize(&mut self.ratio, &error, &counted, active, &s.compensation);
+        }
         if s.timing_gain > 0.0 && n_timed >= 2 {
             // a late CA50 gets an earlier start
             for k in (0..CYLINDERS).filter(|&k| timed[k] && active[k]) {
@@ -678,6 +708,7 @@ mod tests {
             },
             dead_band: 2e-4,
             start_band: 0.0,
+            phasing_band: 0.0,
             analysis: SETTINGS,
             peg_window: 10.0 * DEG,
             timing_gain: 0.5,
@@ -919,13 +950,23 @@ mod tests {
         excess: f64,
         seconds: f64,
     ) -> Vec<PressureReport> {
+        run_odd(l, s, hot, &Cycle::new(4.5e5, 6.0e3 * (1.0 + excess), -8.0 * DEG, 45.0 * DEG), seconds)
+    }
+
+    /// Every cylinder the same cycle but `odd`, which runs `plant`.
+    fn run_odd(
+        l: &mut PressureLoop,
+        s: &PressureSettings,
+        odd: usize,
+        plant: &Cycle,
+        seconds: f64,
+    ) -> Vec<PressureReport> {
         let cycle = Cycle::new(4.5e5, 6.0e3, -8.0 * DEG, 45.0 * DEG);
-        let plant = Cycle::new(4.5e5, 6.0e3 * (1.0 + excess), -8.0 * DEG, 45.0 * DEG);
         let mut reports = Vec::new();
         for i in 0..(seconds / 1e-3) as usize {
             let crank = (0.41 * DEG + i as f64 * 9.0 * DEG).rem_euclid(CYCLE);
             let p: [f64; CYLINDERS] =
-                std::array::from_fn(|k| if k == hot { &plant } else { &cycle }.at(firing_angle(crank, k)));
+                std::array::from_fn(|k| if k == odd { plant } else { &cycle }.at(firing_angle(crank, k)));
             l.sample(crank, &p, 4.5e5, s.peg_window);
             reports.extend(l.update(i as f64 * 1e-3, true, false, &[true; CYLINDERS], 5e-4, s));
         }
@@ -955,6 +996,28 @@ mod tests {
         let mut l = PressureLoop::default();
         let reports = run_uneven(&mut l, &s, 6, 0.1, 0.7);
         assert!(!reports[0].within_start_band && l.ratio[6] < 1.0, "{reports:?} {:?}", l.ratio);
+    }
+
+    #[test]
+    fn a_phasing_spread_beyond_its_band_moves_the_trims_alone() {
+        // one cylinder burning 1.5° late: the CA50 readings' spread is near 0.33°, the IMEP
+        // readings' CV within the start band
+        let s = PressureSettings { start_band: 3e-3, phasing_band: 0.2 * DEG, ..settings() };
+        let late = Cycle::new(4.5e5, 6.0e3, -6.5 * DEG, 45.0 * DEG);
+        let mut l = PressureLoop::default();
+        let reports = run_odd(&mut l, &s, 6, &late, 1.3);
+        assert!(reports.len() >= 3, "{reports:?}");
+        assert!(reports.iter().all(|r| r.cv < s.start_band), "{reports:?}");
+        assert!((reports[0].ca50_spread - 1.5 * DEG * 19f64.sqrt() / 20.0).abs() < 0.1 * DEG, "{reports:?}");
+        // two intervals beyond the band in a row: the first waits, the second trims
+        assert!(reports[0].within_start_band && !reports[1].within_start_band && reports[1].trims_only, "{reports:?}");
+        assert!(l.trim[6] > 0.0 && l.trim.iter().enumerate().all(|(k, &t)| k == 6 || t < 0.0), "{:?}", l.trim);
+        assert!(l.ratio.iter().all(|&r| r == 1.0), "the fuel ratios wait: {:?}", l.ratio);
+        // with the band at 0 the trims wait for the IMEP readings, which stay within theirs
+        let mut l = PressureLoop::default();
+        let reports = run_odd(&mut l, &PressureSettings { phasing_band: 0.0, ..s }, 6, &late, 1.3);
+        assert!(reports.iter().all(|r| r.within_start_band), "{reports:?}");
+        assert!(l.trim.iter().all(|&t| t == 0.0) && l.ratio.iter().all(|&r| r == 1.0));
     }
 
     #[test]

@@ -3,7 +3,7 @@
 
 use std::sync::OnceLock;
 
-use crate::controller_parameters::{add_parameters, ParameterPorts};
+use crate::controller_parameters::{add_parameters, ParameterPorts, PRESSURE_PHASING_BAND};
 use crate::engine;
 use crate::interface::{Interface, InterfaceBuilder, ModelInfo, Port};
 use crate::signal::{Causality, Signal};
@@ -181,6 +181,8 @@ pub struct ControllerPorts {
     pub pressure_tdc_estimate: Port,
     pub pressure_imep_estimate: Port,
     pub speed_significance: Port,
+    /// a parameter appended after the locals, so no value reference before it moves
+    pub pressure_phasing_band: Port,
 }
 
 pub const MODEL_INFO: ModelInfo = ModelInfo {
@@ -254,6 +256,7 @@ fn build() -> (Interface, ControllerPorts) {
         pressure_tdc_estimate: b.add(PRESSURE_TDC_ESTIMATE, Causality::Local),
         pressure_imep_estimate: b.add(PRESSURE_IMEP_ESTIMATE, Causality::Local),
         speed_significance: b.add(SPEED_SIGNIFICANCE, Causality::Local),
+        pressure_phasing_band: b.add(PRESSURE_PHASING_BAND, Causality::Parameter),
     };
     (b.build(), ports)
 }

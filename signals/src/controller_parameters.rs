@@ -308,6 +308,13 @@ pub const PRESSURE_PHASING_SCALE: Signal = Signal::real(
     "Standard deviation of CA50 the pressure loop's uniformity measure counts as much as 1 % CV of IMEP",
 )
 .range(1e-3 * DEG, 100.0 * DEG);
+pub const PRESSURE_PHASING_BAND: Signal = Signal::real(
+    "pressure_phasing_band",
+    RADIAN,
+    0.2 * DEG,
+    "Standard deviation of the CA50 readings at or below which the pressure loop's injection-timing trims wait for the IMEP readings to start the loop: the readings of uniform engines (0.04-0.14 deg, the type's own spread) against those of TDC errors (0.23-0.44 deg at 0.3 deg tolerance); two intervals in a row above it move the trims alone, the fuel ratios waiting for pressure_start_band (0: the trims always wait)",
+)
+.range(0.0, 10.0 * DEG);
 pub const PRESSURE_CONDITION_LIMIT: Signal = Signal::real(
     "pressure_condition_limit",
     ONE,
