@@ -633,8 +633,8 @@ impl PressureLoop {
         // the CA50 readings tell a phasing spread apart where the IMEP readings cannot: on the
         // tuning seed's uniform engines they read 0.04-0.14° (their type's spread, rising with
         // load), on its TDC engines (σ 0.3°) 0.23-0.44°, steady from interval to interval, while
-        // the IMEP readings of both are 0.1-0.3 % (the TDC engines' true spread, 0.2 % at rated,
-        // is the phasing's)
+        // their IMEP readings overlap (0.11-0.28 % and 0.13-0.38 %; the TDC engines' true spread,
+        // 0.2 % at rated, is the phasing's)
         self.phasing_started |= s.phasing_band > 0.0 && ca50_spread.min(self.previous_ca50_spread) > s.phasing_band;
         self.previous_ca50_spread = ca50_spread;
         if !self.started && !self.phasing_started {
@@ -665,16 +665,16 @@ impl PressureLoop {
                 return Some(report);
             }
         }
-        let mean = mean_of(&values, &counted).unwrap_or(0.0);
-        let error: [f64; CYLINDERS] = std::array::from_fn(|k| {
-            let relative = if counted[k] && mean.abs() > 1.0 { (values[k] - mean) / mean } else { 0.0 };
-            if relative.abs() > s.dead_band {
-                relative
-            } else {
-                0.0
-            }
-        });
         if self.started {
+            let mean = mean_of(&values, &counted).unwrap_or(0.0);
+            let error: [f64; CYLINDERS] = std::array::from_fn(|k| {
+                let relative = if counted[k] && mean.abs() > 1.0 { (values[k] - mean) / mean } else { 0.0 };
+                if relative.abs() > s.dead_band {
+                    relative
+                } else {
+                    0.0
+                }
+            });
             equalize(&mut self.ratio, &error, &counted, active, &s.compensation);
         }
         if s.timing_gain > 0.0 && n_timed >= 2 {
