@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{4b39a4eb-1baa-d0f0-0100-3a8fdcf8b403}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CUC_Controller" guid="{c0ced299-1aff-2664-b526-37597e5cf5d1}" description="Cylinder uniformity controller of the CHD622V20: governor, injection map, rail pressure, exhaust-temperature uniformity loop, misfire handling, cylinder-pressure baseline" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CUC_Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -965,7 +965,7 @@
     <ScalarVariable name="pressure_dead_band" valueReference="301" description="Relative IMEP deviation below which a cylinder is not compensated" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.0002"/>
     </ScalarVariable>
-    <ScalarVariable name="pressure_start_band" valueReference="302" description="CV of the IMEP readings at or below which the pressure loop, once calibrated, leaves the ratios and trims alone: the readings&apos; own accuracy (their calibration and the ring&apos;s tooth errors, 0.10-0.16 % rms on uniform engines); two intervals in a row above it, or one above four times it, start the loop for good (0: start at once)" causality="parameter" variability="tunable">
+    <ScalarVariable name="pressure_start_band" valueReference="302" description="CV of the IMEP readings at or below which the pressure loop, once calibrated, leaves the ratios and trims alone at quarter load and below: the readings&apos; own accuracy (their calibration and the ring&apos;s tooth errors, 0.09-0.13 % rms on uniform engines at 25 % load, where the type&apos;s own spread is least); two intervals in a row above it, or one above four times it, start the loop for good; between quarter and half load the band runs linearly to pressure_start_band_half_load (both 0: start at once)" causality="parameter" variability="tunable">
       <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.003"/>
     </ScalarVariable>
     <ScalarVariable name="pressure_compression_ratio" valueReference="303" description="Nominal compression ratio of the cylinder volume the pressure loop fits the compression polytrope on" causality="parameter" variability="tunable">
@@ -1381,6 +1381,9 @@
     </ScalarVariable>
     <ScalarVariable name="pressure_phasing_band" valueReference="440" description="Standard deviation of the CA50 readings at or below which the pressure loop&apos;s injection-timing trims wait for the IMEP readings to start the loop: the readings of uniform engines (0.04-0.14 deg, the type&apos;s own spread) against those of TDC errors (0.23-0.44 deg at 0.3 deg tolerance); two intervals in a row above it move the trims alone, the fuel ratios waiting for pressure_start_band (0: the trims always wait)" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0.0" max="0.17453292519943295" start="0.003490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="pressure_start_band_half_load" valueReference="441" description="pressure_start_band from half load up (the governor&apos;s fuel demand at or above the type&apos;s half-load demand): the readings&apos; errors there, 0.05-0.10 % rms on uniform engines, stay below the type&apos;s own spread (0.10-0.13 %), so a start on them costs a uniform engine little" causality="parameter" variability="tunable">
+      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="0.002"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

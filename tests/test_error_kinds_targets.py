@@ -54,15 +54,18 @@ def test_the_pressure_loop_evens_out_combustion_phasing_on_the_as_built_engine(r
 
 
 def test_the_pressure_loop_evens_out_a_tdc_engines_phasing_by_timing_alone(rows, spec):
-    # its IMEP readings lie within the start band, its CA50 readings beyond the phasing band: the
+    # with the start band at 0.3 % at rated load its IMEP readings lie within it (at the default
+    # 0.2 % the fuel ratios may start as well), its CA50 readings beyond the phasing band: the
     # trims move, the fuel ratios not; with the phasing band at 0 the trims wait as well
-    open_loop, loop = rows[("tdc", 0)], rows[("tdc", 2)]
+    v = {"variant": 0, "kind": "tdc", "engine": 0, "load": 1.0, "strategy": 2}
+    wide = {"pressure_start_band_half_load": 0.003}
+    open_loop = rows[("tdc", 0)]
+    loop = sweep.run_variant({**spec, "controller_parameters": wide}, v)
     assert loop["fuel_ratio_min"] == 1.0 and loop["fuel_ratio_max"] == 1.0, loop["fuel_ratios"]
     assert loop["ca50_sd"] <= (1.0 - PHASING_CUT) * open_loop["ca50_sd"], (open_loop["ca50_sd"], loop["ca50_sd"])
     # the phasing is what made its IMEP uneven: balanced, the spread falls beyond the metric's noise
     assert loop["cv_imep"] < open_loop["cv_imep"] - NOISE_FLOOR, (open_loop["cv_imep"], loop["cv_imep"])
-    v = {"variant": 0, "kind": "tdc", "engine": 0, "load": 1.0, "strategy": 2}
-    waiting = sweep.run_variant({**spec, "controller_parameters": {"pressure_phasing_band": 0.0}}, v)
+    waiting = sweep.run_variant({**spec, "controller_parameters": {**wide, "pressure_phasing_band": 0.0}}, v)
     assert waiting["ca50_sd"] > (1.0 - PHASING_CUT) * open_loop["ca50_sd"], (open_loop["ca50_sd"], waiting["ca50_sd"])
 
 

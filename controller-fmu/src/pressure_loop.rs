@@ -79,8 +79,10 @@ pub struct PressureSettings {
     pub compensation: CompensationSettings,
     /// relative IMEP deviation below which a ratio is not moved
     pub dead_band: f64,
-    /// CV of the IMEP readings at or below which the loop has not started
+    /// CV of the IMEP readings at or below which the loop has not started, at quarter load and
+    /// below, and from half load up (`start_band_at`)
     pub start_band: f64,
+    pub start_band_half_load: f64,
     /// standard deviation of the CA50 readings at or below which the trims wait for the IMEP
     /// readings' start, rad (0: they always wait)
     pub phasing_band: f64,
@@ -121,6 +123,7 @@ impl PressureSettings {
             },
             dead_band: v.real(q.pressure_dead_band),
             start_band: v.real(q.pressure_start_band),
+            start_band_half_load: v.real(p.pressure_start_band_half_load),
             phasing_band: v.real(p.pressure_phasing_band),
             analysis: AnalysisSettings {
                 geometry: Geometry {
@@ -144,6 +147,19 @@ impl PressureSettings {
             motored_window: v.real(q.pressure_motored_window),
             charge_pattern: v.boolean(q.pressure_charge_pattern),
         }
+    }
+}
+
+impl PressureSettings {
+    /// The start band at the governor's fuel demand `fuel` (kg per cylinder and cycle): the
+    /// readings' errors on uniform engines are largest against the type's own spread at low
+    /// load (tuning seed 11: 0.09-0.13 % against 0.09 % at 25 % load, 0.05-0.10 % against
+    /// 0.12-0.13 % at 75-100 %), so the band is wider there. Linear between the type's
+    /// quarter- and half-load demands (the charge calibration's first two loads).
+    pub fn start_band_at(&self, fuel: f64) -> f64 {
+        let (quarter, half) = (charge_pattern_table::FUEL[0], charge_pattern_table::FUEL[1]);
+        let share = ((fuel - quarter) / (half - quarter)).clamp(0.0, 1.0);
+        self.start_band + share * (self.start_band_half_load - self.start_band)
     }
 }
 
@@ -495,7 +511,7 @@ impl PressureLoop {
         }
         self.next_step = time + s.compensation.interval;
         self.held_since = f64::NAN;
-        let report = self.step(active, s);
+        let report = self.step(active, s.start_band_at(fuel), s);
         if report.is_some_and(|r| !r.within_start_band) {
             self.relearn_until = self.next_step;
         }
@@ -543,7 +559,8 @@ impl PressureLoop {
         (fits, gains)
     }
 
-    fn step(&mut self, active: &[bool; CYLINDERS], s: &PressureSettings) -> Option<PressureReport> {
+    /// `start_band`: the start band at this fuel demand.
+    fn step(&mut self, active: &[bool; CYLINDERS], start_band: f64, s: &PressureSettings) -> Option<PressureReport> {
         let g = &s.analysis.geometry;
         let traces: Vec<Vec<Point>> = (0..CYLINDERS).map(|k| self.trace.trace(k)).collect();
         let from_cut_outs = s.cut_cycles > 0;
@@ -627,8 +644,7 @@ impl PressureLoop {
         // Near the band, two intervals in a row: the first after the cut-outs can still carry
         // the last restored cylinder's settling (0.73 % against 0.30 % true on thermocouple
         // engine 2 at 75 % load); far above it (flow errors read 2-4 %) one is enough
-        self.started |=
-            s.start_band <= 0.0 || cv > CLEAR_OF_BAND * s.start_band || cv.min(self.previous_cv) > s.start_band;
+        self.started |= start_band <= 0.0 || cv > CLEAR_OF_BAND * start_band || cv.min(self.previous_cv) > start_band;
         self.previous_cv = cv;
         // the CA50 readings tell a phasing spread apart where the IMEP readings cannot: on the
         // tuning seed's uniform engines they read 0.04-0.14° (their type's spread, rising with
@@ -708,6 +724,7 @@ mod tests {
             },
             dead_band: 2e-4,
             start_band: 0.0,
+            start_band_half_load: 0.0,
             phasing_band: 0.0,
             analysis: SETTINGS,
             peg_window: 10.0 * DEG,
@@ -961,6 +978,18 @@ mod tests {
         plant: &Cycle,
         seconds: f64,
     ) -> Vec<PressureReport> {
+        run_odd_at(l, s, odd, plant, seconds, 5e-4)
+    }
+
+    /// `run_odd` at the governor's fuel demand `fuel`, kg.
+    fn run_odd_at(
+        l: &mut PressureLoop,
+        s: &PressureSettings,
+        odd: usize,
+        plant: &Cycle,
+        seconds: f64,
+        fuel: f64,
+    ) -> Vec<PressureReport> {
         let cycle = Cycle::new(4.5e5, 6.0e3, -8.0 * DEG, 45.0 * DEG);
         let mut reports = Vec::new();
         for i in 0..(seconds / 1e-3) as usize {
@@ -968,14 +997,14 @@ mod tests {
             let p: [f64; CYLINDERS] =
                 std::array::from_fn(|k| if k == odd { plant } else { &cycle }.at(firing_angle(crank, k)));
             l.sample(crank, &p, 4.5e5, s.peg_window);
-            reports.extend(l.update(i as f64 * 1e-3, true, false, &[true; CYLINDERS], 5e-4, s));
+            reports.extend(l.update(i as f64 * 1e-3, true, false, &[true; CYLINDERS], fuel, s));
         }
         reports
     }
 
     #[test]
     fn readings_within_the_start_band_move_nothing_and_two_above_it_start_the_loop() {
-        let s = PressureSettings { start_band: 3e-3, ..settings() };
+        let s = PressureSettings { start_band: 3e-3, start_band_half_load: 3e-3, ..settings() };
         // one cylinder 0.5 % high: a CV of the readings near 0.1 %, inside the band
         let mut l = PressureLoop::default();
         let reports = run_uneven(&mut l, &s, 6, 0.005, 3.0);
@@ -999,10 +1028,31 @@ mod tests {
     }
 
     #[test]
+    fn readings_between_the_bands_start_the_loop_from_half_load_up_only() {
+        let s = PressureSettings { start_band: 3e-3, start_band_half_load: 2e-3, ..settings() };
+        let (quarter, half) = (charge_pattern_table::FUEL[0], charge_pattern_table::FUEL[1]);
+        assert_eq!(s.start_band_at(0.5 * quarter), 3e-3);
+        assert!((s.start_band_at(0.5 * (quarter + half)) - 2.5e-3).abs() < 1e-12);
+        assert_eq!(s.start_band_at(2.0 * half), 2e-3);
+        // one cylinder burning 1.15 % more heat: the readings' CV near 0.25 %
+        let hot = Cycle::new(4.5e5, 6.0e3 * 1.0115, -8.0 * DEG, 45.0 * DEG);
+        let mut l = PressureLoop::default();
+        let reports = run_odd_at(&mut l, &s, 6, &hot, 2.0, quarter);
+        assert!(reports.len() >= 4, "{reports:?}");
+        assert!(reports.iter().all(|r| r.within_start_band && r.cv > 2e-3 && r.cv < 3e-3), "{reports:?}");
+        assert!(!l.started && l.ratio.iter().all(|&r| r == 1.0));
+        let mut l = PressureLoop::default();
+        let reports = run_odd_at(&mut l, &s, 6, &hot, 1.0, half);
+        assert!(reports[0].within_start_band && !reports[1].within_start_band, "{reports:?}");
+        assert!(l.started && l.ratio[6] < 1.0, "{reports:?} {:?}", l.ratio);
+    }
+
+    #[test]
     fn a_phasing_spread_beyond_its_band_moves_the_trims_alone() {
         // one cylinder burning 1.5° late: the CA50 readings' spread is near 0.33°, the IMEP
         // readings' CV within the start band
-        let s = PressureSettings { start_band: 3e-3, phasing_band: 0.2 * DEG, ..settings() };
+        let s =
+            PressureSettings { start_band: 3e-3, start_band_half_load: 3e-3, phasing_band: 0.2 * DEG, ..settings() };
         let late = Cycle::new(4.5e5, 6.0e3, -6.5 * DEG, 45.0 * DEG);
         let mut l = PressureLoop::default();
         let reports = run_odd(&mut l, &s, 6, &late, 1.3);

@@ -3,7 +3,9 @@
 
 use std::sync::OnceLock;
 
-use crate::controller_parameters::{add_parameters, ParameterPorts, PRESSURE_PHASING_BAND};
+use crate::controller_parameters::{
+    add_parameters, ParameterPorts, PRESSURE_PHASING_BAND, PRESSURE_START_BAND_HALF_LOAD,
+};
 use crate::engine;
 use crate::interface::{Interface, InterfaceBuilder, ModelInfo, Port};
 use crate::signal::{Causality, Signal};
@@ -181,8 +183,9 @@ pub struct ControllerPorts {
     pub pressure_tdc_estimate: Port,
     pub pressure_imep_estimate: Port,
     pub speed_significance: Port,
-    /// a parameter appended after the locals, so no value reference before it moves
+    /// parameters appended after the locals, so no value reference before them moves
     pub pressure_phasing_band: Port,
+    pub pressure_start_band_half_load: Port,
 }
 
 pub const MODEL_INFO: ModelInfo = ModelInfo {
@@ -257,6 +260,7 @@ fn build() -> (Interface, ControllerPorts) {
         pressure_imep_estimate: b.add(PRESSURE_IMEP_ESTIMATE, Causality::Local),
         speed_significance: b.add(SPEED_SIGNIFICANCE, Causality::Local),
         pressure_phasing_band: b.add(PRESSURE_PHASING_BAND, Causality::Parameter),
+        pressure_start_band_half_load: b.add(PRESSURE_START_BAND_HALF_LOAD, Causality::Parameter),
     };
     (b.build(), ports)
 }

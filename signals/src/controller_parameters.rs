@@ -253,7 +253,14 @@ pub const PRESSURE_START_BAND: Signal = Signal::real(
     "pressure_start_band",
     ONE,
     3e-3,
-    "CV of the IMEP readings at or below which the pressure loop, once calibrated, leaves the ratios and trims alone: the readings' own accuracy (their calibration and the ring's tooth errors, 0.10-0.16 % rms on uniform engines); two intervals in a row above it, or one above four times it, start the loop for good (0: start at once)",
+    "CV of the IMEP readings at or below which the pressure loop, once calibrated, leaves the ratios and trims alone at quarter load and below: the readings' own accuracy (their calibration and the ring's tooth errors, 0.09-0.13 % rms on uniform engines at 25 % load, where the type's own spread is least); two intervals in a row above it, or one above four times it, start the loop for good; between quarter and half load the band runs linearly to pressure_start_band_half_load (both 0: start at once)",
+)
+.range(0.0, 1.0);
+pub const PRESSURE_START_BAND_HALF_LOAD: Signal = Signal::real(
+    "pressure_start_band_half_load",
+    ONE,
+    2e-3,
+    "pressure_start_band from half load up (the governor's fuel demand at or above the type's half-load demand): the readings' errors there, 0.05-0.10 % rms on uniform engines, stay below the type's own spread (0.10-0.13 %), so a start on them costs a uniform engine little",
 )
 .range(0.0, 1.0);
 
