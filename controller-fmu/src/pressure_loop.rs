@@ -80,8 +80,9 @@ pub struct PressureSettings {
     /// relative IMEP deviation below which a ratio is not moved
     pub dead_band: f64,
     /// CV of the IMEP readings at or below which the loop has not started, at quarter load and
-    /// below, and from half load up (`start_band_at`)
+    /// below (`start_band_at`)
     pub start_band: f64,
+    /// the same from half load up
     pub start_band_half_load: f64,
     /// standard deviation of the CA50 readings at or below which the trims wait for the IMEP
     /// readings' start, rad (0: they always wait)
@@ -148,9 +149,7 @@ impl PressureSettings {
             charge_pattern: v.boolean(q.pressure_charge_pattern),
         }
     }
-}
 
-impl PressureSettings {
     /// The start band at the governor's fuel demand `fuel` (kg per cylinder and cycle): the
     /// readings' errors on uniform engines are largest against the type's own spread at low
     /// load (tuning seed 11: 0.09-0.13 % against 0.09 % at 25 % load, 0.05-0.10 % against
