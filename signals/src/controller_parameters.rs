@@ -319,7 +319,7 @@ pub const PRESSURE_PHASING_BAND: Signal = Signal::real(
     "pressure_phasing_band",
     RADIAN,
     0.2 * DEG,
-    "Standard deviation of the CA50 readings at or below which the pressure loop's injection-timing trims wait for the IMEP readings to start the loop: the readings of uniform engines (0.04-0.14 deg, the type's own spread) against those of TDC errors (0.23-0.44 deg at 0.3 deg tolerance); two intervals in a row above it move the trims alone, the fuel ratios waiting for pressure_start_band (0: the trims always wait)",
+    "Standard deviation of the CA50 readings at or below which the pressure loop's injection-timing trims wait for the IMEP readings to start the loop: the readings of uniform engines (0.04-0.14 deg, the type's own spread) against those of TDC errors (0.23-0.44 deg at 0.3 deg tolerance); two intervals in a row above it move the trims alone, the fuel ratios waiting for the start band (pressure_start_band, pressure_start_band_half_load; 0: the trims always wait)",
 )
 .range(0.0, 10.0 * DEG);
 pub const PRESSURE_CONDITION_LIMIT: Signal = Signal::real(
